@@ -9,7 +9,7 @@ add_library(stalk_lib ${lib_sources}
   "${embedded_cpp}")
 target_include_directories(stalk_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(stalk_lib
-  PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
+  PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   PRIVATE stalk_warnings ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS stalk_lib MODULES ${VTK_LIBRARIES})
 add_library(stalk::lib ALIAS stalk_lib)

@@ -11,7 +11,8 @@ target_link_libraries(stalk_tests PRIVATE stalk::lib Catch2::Catch2 stalk_warnin
 vtk_module_autoinit(TARGETS stalk_tests MODULES ${VTK_LIBRARIES})
 target_compile_definitions(stalk_tests PRIVATE
   STALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  STALK_BINARY="$<TARGET_FILE:stalk>")
+  STALK_BINARY="$<TARGET_FILE:stalk>"
+  STALK_VERIFICATION_DIR="${CMAKE_CURRENT_BINARY_DIR}/verification")
 add_dependencies(stalk_tests stalk)
 catch_discover_tests(stalk_tests)
 

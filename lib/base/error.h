@@ -52,4 +52,11 @@ class InputError : public std::runtime_error {
   std::string message_;
 };
 
+/// A run that cannot go on: a diverging state (non-finite values, a particle moving more than
+/// half its radius in one step), named by step, time and particle.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace stalk::base

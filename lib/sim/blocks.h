@@ -1,0 +1,29 @@
+// Fixed-size blocks for the parallel loops: each block is done by one thread, writes only its
+// own rows and its own partial sums, and partial sums are added in block order afterwards. The
+// blocks do not depend on the thread count, so neither do the results.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
+namespace stalk::sim {
+
+inline constexpr std::size_t kBlock = 256;
+
+inline std::size_t n_blocks(std::size_t n) {
+  return (n + kBlock - 1) / kBlock;
+}
+
+/// f(block, begin, end) for every block of [0, n).
+template <class F>
+void for_each_block(std::size_t n, int n_threads, F&& f) {
+  const auto nb = static_cast<std::int64_t>(n_blocks(n));
+#pragma omp parallel for schedule(static) num_threads(n_threads) if (n_threads > 1 && nb > 1)
+  for (std::int64_t b = 0; b < nb; ++b) {
+    const auto begin = static_cast<std::size_t>(b) * kBlock;
+    f(static_cast<std::size_t>(b), begin, std::min(n, begin + kBlock));
+  }
+}
+
+}  // namespace stalk::sim

@@ -1,0 +1,40 @@
+#include "sim/material_table.h"
+
+#include <stdexcept>
+
+namespace stalk::sim {
+
+int MaterialTable::index(const std::string& name) const {
+  for (std::size_t k = 0; k < materials.size(); ++k)
+    if (materials[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+MaterialTable make_material_table(std::vector<material::Material> materials,
+                                  const std::vector<material::InteractionPair>& interactions,
+                                  contact::DampingForm damping) {
+  MaterialTable table;
+  table.materials = std::move(materials);
+  const std::size_t n = table.materials.size();
+  table.pairs.resize(n * n);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a; b < n; ++b) {
+      const auto& ma = table.materials[a];
+      const auto& mb = table.materials[b];
+      const material::InteractionPair* found = nullptr;
+      for (const auto& p : interactions)
+        if ((p.materials[0] == ma.name && p.materials[1] == mb.name) ||
+            (p.materials[0] == mb.name && p.materials[1] == ma.name))
+          found = &p;
+      if (!found)
+        throw std::invalid_argument("no interaction parameters for the pair " + ma.name + " – " +
+                                    mb.name + " (add it to interactions.yaml)");
+      const auto pair = contact::make_pair(
+          ma.shear_modulus, ma.poisson_ratio, mb.shear_modulus, mb.poisson_ratio,
+          found->restitution, found->static_friction, found->rolling_friction, damping);
+      table.pairs[a * n + b] = table.pairs[b * n + a] = pair;
+    }
+  return table;
+}
+
+}  // namespace stalk::sim

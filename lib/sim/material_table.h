@@ -1,0 +1,32 @@
+// The materials of a simulation (specimen materials first, then tool materials) and the
+// Hertz–Mindlin parameters of every pair of them, made once (DESIGN §5).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "contact/hertz_mindlin.h"
+#include "material/material.h"
+
+namespace stalk::sim {
+
+struct MaterialTable {
+  std::vector<material::Material> materials;
+  std::vector<contact::HertzMindlinPair> pairs;  ///< n × n, symmetric
+
+  std::size_t size() const { return materials.size(); }
+  const contact::HertzMindlinPair& pair(int a, int b) const {
+    return pairs[static_cast<std::size_t>(a) * materials.size() + static_cast<std::size_t>(b)];
+  }
+  /// Index of a material by name, or -1.
+  int index(const std::string& name) const;
+};
+
+/// Pairs from the interaction list (names in either order). A pair of two materials that the
+/// list lacks is std::invalid_argument naming both.
+MaterialTable make_material_table(std::vector<material::Material> materials,
+                                  const std::vector<material::InteractionPair>& interactions,
+                                  contact::DampingForm damping = contact::DampingForm::edem);
+
+}  // namespace stalk::sim

@@ -1,0 +1,289 @@
+#include "sim/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "base/error.h"
+#include "bond/parallel_bond.h"
+#include "sim/blocks.h"
+
+namespace stalk::sim {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+Simulation::Simulation(store::ParticleStore particles, store::BondStore bonds,
+                       MaterialTable materials, Settings settings)
+    : particles_(std::move(particles)),
+      bonds_(std::move(bonds)),
+      materials_(std::move(materials)),
+      settings_(settings) {
+  const std::size_t n = particles_.size();
+  if (n > std::numeric_limits<std::uint32_t>::max() / 2)
+    throw std::invalid_argument("too many particles for 32-bit ids");
+  for (std::size_t k = 0; k < bonds_.size(); ++k) {
+    if (bonds_.i[k] >= bonds_.j[k] || bonds_.j[k] >= n)
+      throw std::invalid_argument(
+          fmt::format("bond {} joins {} and {}: need i < j < {}", k, bonds_.i[k], bonds_.j[k], n));
+    if (k > 0 && std::pair(bonds_.i[k - 1], bonds_.j[k - 1]) >= std::pair(bonds_.i[k], bonds_.j[k]))
+      throw std::invalid_argument(fmt::format("bonds are not sorted by (i, j) at bond {}", k));
+  }
+  for (std::size_t p = 0; p < n; ++p)
+    if (particles_.material[p] >= materials_.size())
+      throw std::invalid_argument(fmt::format("particle {} has material {} of {}", p,
+                                              particles_.material[p], materials_.size()));
+  if (!(settings_.density_scaling >= 1.0))
+    throw std::invalid_argument("density scaling must be ≥ 1");
+  if (!(settings_.local_damping >= 0.0 && settings_.local_damping < 1.0))
+    throw std::invalid_argument("local damping must be in [0, 1)");
+
+  motion_.resize(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const double m = particles_.mass[p] * settings_.density_scaling;
+    motion_.inverse_mass[p] = 1.0 / m;
+    motion_.inverse_inertia[p] = 1.0 / (0.4 * m * particles_.radius[p] * particles_.radius[p]);
+  }
+  bond_state_.resize(bonds_.size());
+  bond_first_.assign(n + 1, 0);
+  for (std::size_t k = 0; k < bonds_.size(); ++k)
+    ++bond_first_[bonds_.i[k] + 1];
+  for (std::size_t p = 0; p < n; ++p)
+    bond_first_[p + 1] += bond_first_[p];
+  build_bond_adjacency();
+  broke_.assign(bonds_.size(), 0);
+  breaks_.reserve(bonds_.size());
+
+  limits_ = time_step_limits(particles_, bonds_, materials_, settings_.density_scaling,
+                             settings_.rayleigh_fraction, settings_.bond_fraction);
+  dt_ = settings_.time_step > 0 ? settings_.time_step : limits_.automatic;
+  increment_dt_ = dt_;
+  if (settings_.time_step > limits_.bond_stable)
+    throw std::invalid_argument(fmt::format(
+        "time step {:.4g} s is above the stability limit {:.4g} s of the bonds (particle {}); "
+        "use at most {:.4g} s or leave it automatic",
+        settings_.time_step, limits_.bond_stable, limits_.bond_critical, limits_.bond_stable));
+  if (!(dt_ > 0) || !std::isfinite(dt_))
+    throw std::invalid_argument("no time step: give one, or particles with a finite one");
+
+  double r_min = kInfinity;
+  for (std::size_t p = 0; p < n; ++p)
+    r_min = std::min(r_min, particles_.radius[p]);
+  skin_ = settings_.skin > 0 ? settings_.skin : (n > 0 ? 0.25 * r_min : 1e-3);
+  reach_.resize(n);
+  for (std::size_t p = 0; p < n; ++p)
+    reach_[p] = particles_.contact_radius[p] + 0.5 * skin_;
+  refresh();
+}
+
+int Simulation::add_tool(tool::Tool tool) {
+  if (tool.material() < 0 || static_cast<std::size_t>(tool.material()) >= materials_.size())
+    throw std::invalid_argument("tool " + tool.name() + " has no material of the table");
+  if (tools_.size() >= std::numeric_limits<std::uint16_t>::max())
+    throw std::invalid_argument("too many tools");
+  tools_.push_back(std::move(tool));
+  refresh();
+  return static_cast<int>(tools_.size()) - 1;
+}
+
+int Simulation::add_grip(std::string name, std::vector<std::uint32_t> particles,
+                         const Vec3& velocity, bool holds_spin) {
+  std::sort(particles.begin(), particles.end());
+  particles.erase(std::unique(particles.begin(), particles.end()), particles.end());
+  const auto g = static_cast<std::int16_t>(grips_.size());
+  for (const std::uint32_t p : particles) {
+    if (p >= particles_.size())
+      throw std::invalid_argument(fmt::format("grip {}: no particle {}", name, p));
+    if (motion_.driver[p] >= 0)
+      throw std::invalid_argument(fmt::format("grip {}: particle {} already belongs to grip {}",
+                                              name, p, grips_[motion_.driver[p]].name));
+    motion_.driver[p] = g;
+    motion_.velocity[p] = velocity;
+    if (holds_spin) motion_.angular_velocity[p].setZero();
+  }
+  grips_.push_back({std::move(name), std::move(particles), velocity, Vec3::Zero(), holds_spin,
+                    Vec3::Zero(), 0.0});
+  refresh();
+  return g;
+}
+
+void Simulation::refresh() {
+  // Loads of the present state: no increment of any history, nothing accumulated.
+  const Energy kept = accumulated_;
+  const std::size_t n_breaks = breaks_.size();
+  increment_dt_ = 0.0;
+  rebuild();
+  compute_forces();
+  sensor_pass(false);
+  increment_dt_ = dt_;
+  accumulated_ = kept;
+  if (breaks_.size() != n_breaks)
+    throw std::invalid_argument(
+        "bonds break in the initial state: the loads exceed their strength");
+}
+
+void Simulation::step() {
+  half_kick();
+  drift();
+  for (std::size_t t = 0; t < tools_.size(); ++t) {
+    tools_[t].advance(dt_);
+    tool_angle_since_build_[t] += tools_[t].motion().angular_velocity.norm() * dt_;
+  }
+  if (needs_rebuild()) rebuild();
+  compute_forces();
+  half_kick();
+  sensor_pass(true);
+  time_ += dt_;
+  ++step_;
+}
+
+void Simulation::run(std::int64_t n_steps) {
+  for (std::int64_t s = 0; s < n_steps; ++s)
+    step();
+}
+
+void Simulation::half_kick() {
+  const double h = 0.5 * dt_;
+  const double alpha = settings_.local_damping;
+  const std::size_t n = particles_.size();
+  block_a_.resize(std::max(block_a_.size(), n_blocks(n)));
+  for_each_block(n, settings_.n_threads, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    double dissipated = 0.0;
+    for (std::size_t p = begin; p < end; ++p) {
+      const Grip* grip =
+          motion_.driver[p] >= 0 ? &grips_[static_cast<std::size_t>(motion_.driver[p])] : nullptr;
+      if (grip) {
+        motion_.velocity[p] = grip->velocity;
+        if (grip->holds_spin) {
+          motion_.angular_velocity[p] = grip->angular_velocity;
+          continue;
+        }
+      }
+      Vec3 f = grip ? Vec3(Vec3::Zero()) : Vec3(motion_.force[p]);
+      Vec3 t = motion_.torque[p];
+      Vec3& v = motion_.velocity[p];
+      Vec3& w = motion_.angular_velocity[p];
+      if (alpha > 0) {
+        for (int c = 0; c < 3; ++c) {
+          const double df = alpha * std::abs(f[c]), dt = alpha * std::abs(t[c]);
+          dissipated += (df * std::abs(v[c]) + dt * std::abs(w[c])) * h;
+          f[c] -= v[c] > 0 ? df : (v[c] < 0 ? -df : 0.0);
+          t[c] -= w[c] > 0 ? dt : (w[c] < 0 ? -dt : 0.0);
+        }
+      }
+      if (!grip) v += (h * motion_.inverse_mass[p]) * f;
+      w += (h * motion_.inverse_inertia[p]) * t;
+    }
+    block_a_[b] = dissipated;
+  });
+  if (alpha > 0)
+    for (std::size_t b = 0; b < n_blocks(n); ++b)
+      accumulated_.dissipated_damping += block_a_[b];
+}
+
+void Simulation::drift() {
+  const std::size_t n = particles_.size();
+  const std::size_t nb = n_blocks(n);
+  block_b_.resize(std::max(block_b_.size(), nb));
+  block_first_bad_.resize(std::max(block_first_bad_.size(), nb));
+  for_each_block(n, settings_.n_threads, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    double max_sq = 0.0;
+    std::int64_t bad = -1;
+    for (std::size_t p = begin; p < end; ++p) {
+      const Vec3 step = dt_ * motion_.velocity[p];
+      Vec3& x = particles_.position[p];
+      x += step;
+      const double limit = 0.5 * particles_.radius[p];
+      if (bad < 0 && !(x.allFinite() && step.squaredNorm() <= limit * limit))
+        bad = static_cast<std::int64_t>(p);
+      max_sq = std::max(max_sq, (x - motion_.position_at_build[p]).squaredNorm());
+    }
+    block_b_[b] = max_sq;
+    block_first_bad_[b] = bad;
+  });
+  max_drift_sq_ = 0.0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (block_first_bad_[b] >= 0) {
+      const auto p = static_cast<std::size_t>(block_first_bad_[b]);
+      const Vec3& x = particles_.position[p];
+      const Vec3& v = motion_.velocity[p];
+      throw base::NumericalError(fmt::format(
+          "the run diverged at step {} (t = {:.6g} s): particle {} at ({:.4g}, {:.4g}, {:.4g}) m "
+          "moves at {:.4g} m/s, {:.3g} of its radius per step (limit 0.5); reduce the time step "
+          "(now {:.4g} s, bond limit {:.4g} s, Rayleigh step {:.4g} s) or check the stiffness",
+          step_ + 1, time_ + dt_, p, x[0], x[1], x[2], v.norm(),
+          v.norm() * dt_ / particles_.radius[p], dt_, limits_.bond_stable, limits_.rayleigh));
+    }
+    max_drift_sq_ = std::max(max_drift_sq_, block_b_[b]);
+  }
+}
+
+bool Simulation::needs_rebuild() const {
+  const double moved = std::sqrt(max_drift_sq_);
+  if (2.0 * moved >= skin_) return true;
+  for (std::size_t t = 0; t < tools_.size(); ++t) {
+    const double tool_moved = (tools_[t].position() - tool_position_at_build_[t]).norm() +
+                              tool_angle_since_build_[t] * tool_extent_[t];
+    if (moved + tool_moved >= skin_) return true;
+  }
+  return false;
+}
+
+Energy Simulation::energy() const {
+  Energy e = accumulated_;
+  for (std::size_t p = 0; p < particles_.size(); ++p) {
+    if (const int g = motion_.driver[p]; g >= 0) {
+      if (!grips_[static_cast<std::size_t>(g)].holds_spin)
+        e.kinetic += 0.5 * motion_.angular_velocity[p].squaredNorm() / motion_.inverse_inertia[p];
+      continue;
+    }
+    e.potential -= motion_.external_force[p].dot(particles_.position[p]);
+    e.kinetic += 0.5 * motion_.velocity[p].squaredNorm() / motion_.inverse_mass[p] +
+                 0.5 * motion_.angular_velocity[p].squaredNorm() / motion_.inverse_inertia[p];
+    e.potential -= particles_.mass[p] * settings_.gravity.dot(particles_.position[p]);
+  }
+  for (std::size_t k = 0; k < bonds_.size(); ++k) {
+    if (bonds_.status[k] != store::BondStatus::intact) continue;
+    const auto p = bond::parameters_of(bonds_, k);
+    const double kn = p.normal_stiffness * p.area(), ks = p.shear_stiffness * p.area();
+    const double kt = p.shear_stiffness * p.polar_moment();
+    const double kb = p.normal_stiffness * p.bending_moment_of_area();
+    e.bond_strain += 0.5 * (bond_state_.normal_force[k] * bond_state_.normal_force[k] / kn +
+                            bond_state_.shear_force[k].squaredNorm() / ks +
+                            bond_state_.twisting_moment[k] * bond_state_.twisting_moment[k] / kt +
+                            bond_state_.bending_moment[k].squaredNorm() / kb);
+  }
+  for (std::size_t k = 0; k < contacts_.size(); ++k)
+    e.contact_strain += contacts_.energy[k];
+  for (std::size_t k = 0; k < tool_contacts_.size(); ++k)
+    e.contact_strain += tool_contacts_.energy[k];
+  return e;
+}
+
+std::size_t Simulation::n_touching() const {
+  std::size_t count = 0;
+  for (const double d : contacts_.overlap)
+    count += d > 0;
+  for (const double d : tool_contacts_.overlap)
+    count += d > 0;
+  return count;
+}
+
+std::size_t Simulation::bytes() const {
+  const auto vec = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return particles_.bytes() + bonds_.bytes() + motion_.bytes() + bond_state_.bytes() +
+         contacts_.bytes() + tool_contacts_.bytes() + spare_contacts_.bytes() +
+         spare_tool_contacts_.bytes() + vec(reach_) + vec(new_i_) + vec(new_j_) +
+         vec(bond_offset_) + vec(bond_entry_) + vec(contact_offset_) + vec(contact_entry_) +
+         vec(tool_offset_) + vec(tool_entry_) + vec(bond_first_) + vec(block_a_) + vec(block_b_) +
+         vec(block_first_bad_) + vec(broke_) + vec(breaks_);
+}
+
+}  // namespace stalk::sim
