@@ -21,7 +21,10 @@
 //      i.e. turn them with the pair's mean spin, then by the smallest rotation onto n. This is
 //      [PFC]'s update (tilt of the plane plus mean spin about n) made exact for rigid-body
 //      rotation, so a rigidly rotating pair carries its loads unchanged; projecting and
-//      rescaling would lose the spin about n and is not objective.
+//      rescaling would lose the spin about n and is not objective. Both rotations are
+//      evaluated without trigonometry: Q(θ) by Rodrigues with the series of sin θ/θ and
+//      (1 − cos θ)/θ² below θ = 1e-3, and the tilt as d v + c × v + c (c·v)/(1 + d) with
+//      c = n_prev' × n, d = n_prev'·n.
 //   2. fn += Sn A vn Δt,  Fs += −St A vs Δt,  Mt += −St J ωn Δt,  Mb += −Sn I ωb Δt.
 //   3. loads (Fs acts on j, M = Mt n + Mb acts on i, so each resists its relative motion):
 //        F_j = −fn n + Fs,   F_i = −F_j,
@@ -61,6 +64,7 @@
 //     damping_ratio: 0
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <numbers>
@@ -86,8 +90,15 @@ struct BondParameters {
 };
 
 /// Bond k of a store; ζ is not a column (it belongs to the run, not the bond).
-BondParameters parameters_of(const store::BondStore& bonds, std::size_t k,
-                             double damping_ratio = 0.0);
+inline BondParameters parameters_of(const store::BondStore& bonds, std::size_t k,
+                                    double damping_ratio = 0.0) {
+  return {bonds.radius[k],
+          bonds.normal_stiffness[k],
+          bonds.shear_stiffness[k],
+          bonds.critical_normal_stress[k],
+          bonds.critical_shear_stress[k],
+          damping_ratio};
+}
 
 struct BondState {
   double normal_force = 0.0;           ///< N, fn, tension positive
@@ -121,8 +132,10 @@ struct BondKinematics {
 
 /// The kinematics above from two bodies (velocities at the time the step loop evaluates the
 /// bond; the half-step velocities of velocity Verlet are the ones that moved the centres).
-BondKinematics bond_kinematics(const BodyMotion& i, const BodyMotion& j,
-                               const Vec3& previous_normal, double dt);
+/// with_inertia false leaves m* and I* at zero (they serve only the bond dashpots).
+inline BondKinematics bond_kinematics(const BodyMotion& i, const BodyMotion& j,
+                                      const Vec3& previous_normal, double dt,
+                                      bool with_inertia = true);
 
 struct BondLoads {
   Vec3 force_i = Vec3::Zero(), force_j = Vec3::Zero();    ///< N
@@ -146,15 +159,160 @@ struct BondUpdate {
 };
 
 /// Step 1: the state carried into the current contact plane.
-BondState rotate_into_plane(const BondState& s, const BondKinematics& k);
+inline BondState rotate_into_plane(const BondState& s, const BondKinematics& k);
 /// Steps 1–2: the state after this step's increments.
-BondState advance(const BondParameters& p, const BondState& s, const BondKinematics& k);
+inline BondState advance(const BondParameters& p, const BondState& s, const BondKinematics& k);
 /// Step 3: loads on both bodies of a state (plus dashpots when ζ > 0).
-BondLoads bond_loads(const BondParameters& p, const BondState& s, const BondKinematics& k);
+inline BondLoads bond_loads(const BondParameters& p, const BondState& s, const BondKinematics& k);
 /// Step 4: stresses, failure indices and mode of a state.
-BondFailure bond_failure(const BondParameters& p, const BondState& s);
+inline BondFailure bond_failure(const BondParameters& p, const BondState& s);
 /// Steps 1–4.
-BondUpdate update_parallel_bond(const BondParameters& p, const BondState& s,
-                                const BondKinematics& k);
+inline BondUpdate update_parallel_bond(const BondParameters& p, const BondState& s,
+                                       const BondKinematics& k);
+
+// Definitions, inline so that the step loop's bond pass compiles into one loop body.
+
+namespace detail {
+
+/// 1/(1/a + 1/b): the reduced value of two bodies, infinite ones (tools) included.
+inline double reduced(double a, double b) {
+  return 1.0 / (1.0 / a + 1.0 / b);
+}
+
+inline Vec3 in_plane(const Vec3& v, const Vec3& n) {
+  return v - v.dot(n) * n;
+}
+
+/// The rotation by the vector θ (Rodrigues): v ↦ v + a θ×v + b θ×(θ×v), a = sin θ/θ,
+/// b = (1 − cos θ)/θ², by their series below θ = 1e-3 (truncation below 1e-19): no
+/// trigonometry in the usual case.
+struct Spin {
+  Vec3 theta;
+  double a = 1.0, b = 0.5;
+  explicit Spin(const Vec3& t) : theta(t) {
+    const double t2 = t.squaredNorm();
+    if (t2 < 1e-6) {
+      a = 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0);
+      b = 0.5 - t2 / 24.0 * (1.0 - t2 / 30.0);
+    } else {
+      const double r = std::sqrt(t2);
+      a = std::sin(r) / r;
+      b = (1.0 - std::cos(r)) / t2;
+    }
+  }
+  Vec3 operator()(const Vec3& v) const {
+    const Vec3 c = theta.cross(v);
+    return v + a * c + b * theta.cross(c);
+  }
+};
+
+/// The smallest rotation taking unit u onto unit w: with c = u × w, d = u · w,
+/// R v = d v + c × v + c (c · v)/(1 + d) (Rodrigues with sin φ = |c|, cos φ = d). Undefined
+/// for w = −u; a normal never flips in one step.
+struct Tilt {
+  Vec3 c;
+  double d, e;
+  Tilt(const Vec3& u, const Vec3& w) : c(u.cross(w)), d(u.dot(w)), e(1.0 / (1.0 + d)) {}
+  Vec3 operator()(const Vec3& v) const { return d * v + c.cross(v) + (c.dot(v) * e) * c; }
+};
+
+}  // namespace detail
+
+inline BondKinematics bond_kinematics(const BodyMotion& i, const BodyMotion& j,
+                                      const Vec3& previous_normal, double dt, bool with_inertia) {
+  const Vec3 d = j.position - i.position;
+  const double distance = d.norm();
+  const double gap = distance - i.radius - j.radius;
+  BondKinematics k;
+  k.normal = d / distance;
+  k.previous_normal = previous_normal;
+  k.arm_i = (i.radius + 0.5 * gap) * k.normal;
+  k.arm_j = -(j.radius + 0.5 * gap) * k.normal;
+  k.relative_velocity = (j.velocity + j.angular_velocity.cross(k.arm_j)) -
+                        (i.velocity + i.angular_velocity.cross(k.arm_i));
+  k.relative_angular_velocity = i.angular_velocity - j.angular_velocity;
+  k.mean_angular_velocity = 0.5 * (i.angular_velocity + j.angular_velocity);
+  if (with_inertia) {
+    k.reduced_mass = detail::reduced(i.mass, j.mass);
+    k.reduced_inertia = detail::reduced(i.moment_of_inertia, j.moment_of_inertia);
+  }
+  k.dt = dt;
+  return k;
+}
+
+inline BondState rotate_into_plane(const BondState& s, const BondKinematics& k) {
+  if (k.previous_normal.squaredNorm() == 0.0) return s;  // formed this step: nothing to carry
+  // Turn with the mean spin first: for a rigidly rotating pair that alone takes n_prev to n,
+  // and the tilt that follows is the identity, so no spurious load builds up.
+  const detail::Spin spin(k.mean_angular_velocity * k.dt);
+  const detail::Tilt tilt(spin(k.previous_normal), k.normal);
+  BondState out = s;
+  // The projection only removes round-off; the rotation already keeps both in the plane.
+  out.shear_force = detail::in_plane(tilt(spin(s.shear_force)), k.normal);
+  out.bending_moment = detail::in_plane(tilt(spin(s.bending_moment)), k.normal);
+  return out;
+}
+
+inline BondState advance(const BondParameters& p, const BondState& s, const BondKinematics& k) {
+  const Vec3& n = k.normal;
+  const double vn = k.relative_velocity.dot(n);
+  const Vec3 vs = k.relative_velocity - vn * n;
+  const double wn = k.relative_angular_velocity.dot(n);
+  const Vec3 wb = k.relative_angular_velocity - wn * n;
+  BondState out = rotate_into_plane(s, k);
+  out.normal_force += p.normal_stiffness * p.area() * vn * k.dt;
+  out.shear_force -= p.shear_stiffness * p.area() * k.dt * vs;
+  out.twisting_moment -= p.shear_stiffness * p.polar_moment() * wn * k.dt;
+  out.bending_moment -= p.normal_stiffness * p.bending_moment_of_area() * k.dt * wb;
+  return out;
+}
+
+inline BondLoads bond_loads(const BondParameters& p, const BondState& s, const BondKinematics& k) {
+  const Vec3& n = k.normal;
+  Vec3 force_j = -s.normal_force * n + s.shear_force;
+  Vec3 moment_i = s.twisting_moment * n + s.bending_moment;
+  if (p.damping_ratio > 0.0) {
+    const double zeta2 = 2.0 * p.damping_ratio;
+    const double m = k.reduced_mass, inertia = k.reduced_inertia;
+    const double cn = zeta2 * std::sqrt(m * p.normal_stiffness * p.area());
+    const double cs = zeta2 * std::sqrt(m * p.shear_stiffness * p.area());
+    const double ct = zeta2 * std::sqrt(inertia * p.shear_stiffness * p.polar_moment());
+    const double cb = zeta2 * std::sqrt(inertia * p.normal_stiffness * p.bending_moment_of_area());
+    const double vn = k.relative_velocity.dot(n);
+    const double wn = k.relative_angular_velocity.dot(n);
+    force_j -= cn * vn * n + cs * (k.relative_velocity - vn * n);
+    moment_i -= ct * wn * n + cb * (k.relative_angular_velocity - wn * n);
+  }
+  BondLoads out;
+  out.force_j = force_j;
+  out.force_i = -force_j;
+  out.torque_i = k.arm_i.cross(out.force_i) + moment_i;
+  out.torque_j = k.arm_j.cross(out.force_j) - moment_i;
+  return out;
+}
+
+inline BondFailure bond_failure(const BondParameters& p, const BondState& s) {
+  BondFailure f;
+  f.tensile_stress =
+      s.normal_force / p.area() + s.bending_moment.norm() * p.radius / p.bending_moment_of_area();
+  f.shear_stress =
+      s.shear_force.norm() / p.area() + std::abs(s.twisting_moment) * p.radius / p.polar_moment();
+  f.tensile_index = f.tensile_stress / p.critical_normal_stress;
+  f.shear_index = f.shear_stress / p.critical_shear_stress;
+  if (f.tensile_index >= 1.0 && f.tensile_index >= f.shear_index)
+    f.mode = FailureMode::tensile;
+  else if (f.shear_index >= 1.0)
+    f.mode = FailureMode::shear;
+  return f;
+}
+
+inline BondUpdate update_parallel_bond(const BondParameters& p, const BondState& s,
+                                       const BondKinematics& k) {
+  BondUpdate u;
+  u.state = advance(p, s, k);
+  u.loads = bond_loads(p, u.state, k);
+  u.failure = bond_failure(p, u.state);
+  return u;
+}
 
 }  // namespace stalk::bond

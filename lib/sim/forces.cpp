@@ -54,8 +54,8 @@ void Simulation::bond_pass() {
         for (std::size_t k = begin; k < end; ++k) {
           if (bonds_.status[k] != store::BondStatus::intact) continue;
           const bond::BodyMotion bi = body(bonds_.i[k]), bj = body(bonds_.j[k]);
-          const bond::BondKinematics kin =
-              bond::bond_kinematics(bi, bj, bond_state_.previous_normal[k], increment_dt_);
+          const bond::BondKinematics kin = bond::bond_kinematics(
+              bi, bj, bond_state_.previous_normal[k], increment_dt_, zeta > 0);
           const bond::BondParameters par = bond::parameters_of(bonds_, k, zeta);
           const bond::BondState old{bond_state_.normal_force[k], bond_state_.shear_force[k],
                                     bond_state_.twisting_moment[k], bond_state_.bending_moment[k]};
@@ -128,22 +128,27 @@ void Simulation::contact_pass() {
           const std::uint32_t i = contacts_.i[k], j = contacts_.j[k];
           const Vec3 d = particles_.position[i] - particles_.position[j];
           const double ri = particles_.radius[i], rj = particles_.radius[j];
-          const double distance = d.norm();
-          double overlap = ri + rj - distance;
+          const double d2 = d.squaredNorm();
           const std::int32_t bond = contacts_.bond[k];
-          if (!bonded_contact && bond >= 0 &&
-              bonds_.status[static_cast<std::size_t>(bond)] == store::BondStatus::intact)
-            overlap = 0.0;
-          const Vec3 old_force = contacts_.force[k];
-          const double old_energy = contacts_.energy[k];
-          if (!(overlap > 0) || !(distance > 0)) {
-            contacts_.tangential_spring[k].setZero();
-            contacts_.overlap[k] = overlap, contacts_.normal_force[k] = 0.0;
-            contacts_.force[k].setZero(), contacts_.torque_i[k].setZero();
-            contacts_.torque_j[k].setZero(), contacts_.energy[k] = 0.0;
-            dissipated += old_energy;  // released when a contact ends between two steps
+          const bool is_off =
+              !bonded_contact && bond >= 0 &&
+              bonds_.status[static_cast<std::size_t>(bond)] == store::BondStatus::intact;
+          if (is_off || !(d2 < (ri + rj) * (ri + rj)) || !(d2 > 0)) {
+            // Apart (most rows): nothing to compute; a contact that just ended is cleared, and
+            // what it held is released.
+            if (contacts_.overlap[k] > 0 || contacts_.energy[k] != 0) {
+              dissipated += contacts_.energy[k];
+              contacts_.tangential_spring[k].setZero(), contacts_.normal_force[k] = 0.0;
+              contacts_.force[k].setZero(), contacts_.torque_i[k].setZero();
+              contacts_.torque_j[k].setZero(), contacts_.energy[k] = 0.0;
+            }
+            contacts_.overlap[k] = 0.0;
             continue;
           }
+          const double distance = std::sqrt(d2);
+          const double overlap = ri + rj - distance;
+          const Vec3 old_force = contacts_.force[k];
+          const double old_energy = contacts_.energy[k];
           const Vec3 n = d / distance;
           const Vec3 arm_i = -(ri - 0.5 * overlap) * n, arm_j = (rj - 0.5 * overlap) * n;
           const Vec3& wi = motion_.angular_velocity[i];

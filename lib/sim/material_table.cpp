@@ -10,6 +10,13 @@ int MaterialTable::index(const std::string& name) const {
   return -1;
 }
 
+void MaterialTable::require_pair(int a, int b) const {
+  if (!has_pair(a, b))
+    throw std::invalid_argument(
+        "no interaction parameters for the pair " + materials[static_cast<std::size_t>(a)].name +
+        " – " + materials[static_cast<std::size_t>(b)].name + " (add it to interactions.yaml)");
+}
+
 MaterialTable make_material_table(std::vector<material::Material> materials,
                                   const std::vector<material::InteractionPair>& interactions,
                                   contact::DampingForm damping) {
@@ -17,6 +24,7 @@ MaterialTable make_material_table(std::vector<material::Material> materials,
   table.materials = std::move(materials);
   const std::size_t n = table.materials.size();
   table.pairs.resize(n * n);
+  table.defined.assign(n * n, 0);
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = a; b < n; ++b) {
       const auto& ma = table.materials[a];
@@ -26,13 +34,12 @@ MaterialTable make_material_table(std::vector<material::Material> materials,
         if ((p.materials[0] == ma.name && p.materials[1] == mb.name) ||
             (p.materials[0] == mb.name && p.materials[1] == ma.name))
           found = &p;
-      if (!found)
-        throw std::invalid_argument("no interaction parameters for the pair " + ma.name + " – " +
-                                    mb.name + " (add it to interactions.yaml)");
+      if (!found) continue;
       const auto pair = contact::make_pair(
           ma.shear_modulus, ma.poisson_ratio, mb.shear_modulus, mb.poisson_ratio,
           found->restitution, found->static_friction, found->rolling_friction, damping);
       table.pairs[a * n + b] = table.pairs[b * n + a] = pair;
+      table.defined[a * n + b] = table.defined[b * n + a] = 1;
     }
   return table;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,17 +15,23 @@ namespace stalk::sim {
 struct MaterialTable {
   std::vector<material::Material> materials;
   std::vector<contact::HertzMindlinPair> pairs;  ///< n × n, symmetric
+  std::vector<std::uint8_t> defined;             ///< n × n: the pair had parameters
 
   std::size_t size() const { return materials.size(); }
   const contact::HertzMindlinPair& pair(int a, int b) const {
     return pairs[static_cast<std::size_t>(a) * materials.size() + static_cast<std::size_t>(b)];
   }
+  bool has_pair(int a, int b) const {
+    return defined[static_cast<std::size_t>(a) * materials.size() + static_cast<std::size_t>(b)];
+  }
+  /// std::invalid_argument naming both materials when the pair had no parameters.
+  void require_pair(int a, int b) const;
   /// Index of a material by name, or -1.
   int index(const std::string& name) const;
 };
 
-/// Pairs from the interaction list (names in either order). A pair of two materials that the
-/// list lacks is std::invalid_argument naming both.
+/// Pairs from the interaction list (names in either order). Pairs the list lacks are left
+/// undefined; the simulation requires the pairs that can meet.
 MaterialTable make_material_table(std::vector<material::Material> materials,
                                   const std::vector<material::InteractionPair>& interactions,
                                   contact::DampingForm damping = contact::DampingForm::edem);

@@ -133,6 +133,7 @@ class Simulation {
   std::vector<tool::Tool> tools_;
   std::vector<Grip> grips_;
   std::vector<BreakEvent> breaks_;
+  std::vector<int> used_materials_;  ///< materials of the particles
 
   TimeStepLimits limits_;
   double dt_ = 0.0;

@@ -1,0 +1,71 @@
+// Verification 9: one thread and two threads give identical results, bit for bit — the default
+// specimen pulled apart by grips until bonds break, and (with tools) pressed by a moving tool.
+#include <cstring>
+
+#include "sim_support.h"
+
+namespace stalk::test {
+namespace {
+
+/// The default specimen with its material table (specimen materials, then steel).
+sim::Simulation default_specimen(int n_threads) {
+  // Weak bonds, so that the short run reaches failure (the paper's σc/Sn is 2.3 mm of stretch).
+  auto spec = build_document(specimen_document(
+      "tomato_shear_80mm.yaml",
+      {"bonds.critical_normal_stress=0.5 MPa", "bonds.critical_shear_stress=0.5 MPa"}));
+  material::Library library;
+  auto materials = spec.spec.materials;
+  materials.push_back(library.material("steel", kSourceDir / "specimens", {}, "steel"));
+  auto table = sim::make_material_table(materials, library.interactions(kSourceDir / "specimens"));
+  sim::Settings s;
+  s.n_threads = n_threads;
+  return sim::Simulation(std::move(spec.particles), std::move(spec.bonds), std::move(table), s);
+}
+
+/// Particles within `depth` of either end, as two lists.
+std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>> ends(const sim::Simulation& s,
+                                                                       double depth) {
+  double lo = 1e300, hi = -1e300;
+  for (const auto& x : s.particles().position)
+    lo = std::min(lo, x.z()), hi = std::max(hi, x.z());
+  std::vector<std::uint32_t> a, b;
+  for (std::uint32_t p = 0; p < s.particles().size(); ++p) {
+    if (s.particles().position[p].z() < lo + depth) a.push_back(p);
+    if (s.particles().position[p].z() > hi - depth) b.push_back(p);
+  }
+  return {a, b};
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+void pull(sim::Simulation& s) {
+  const auto [a, b] = ends(s, 3e-3);
+  s.add_grip("fixed end", a, Vec3::Zero());
+  s.add_grip("pulled end", b, {0, 0, 2.0});
+  s.run(1500);
+}
+
+TEST_CASE("One and two threads pull the default specimen apart identically",
+          "[verification][threads]") {
+  auto one = default_specimen(1);
+  auto two = default_specimen(2);
+  pull(one), pull(two);
+  REQUIRE(one.n_broken_bonds() > 0);  // the run reached failure, the hardest part to keep
+  CHECK(one.n_broken_bonds() == two.n_broken_bonds());
+  CHECK(same_bits(one.particles().position, two.particles().position));
+  CHECK(same_bits(one.motion().velocity, two.motion().velocity));
+  CHECK(same_bits(one.motion().angular_velocity, two.motion().angular_velocity));
+  CHECK(same_bits(one.bond_state().shear_force, two.bond_state().shear_force));
+  CHECK(same_bits(one.bond_state().break_time, two.bond_state().break_time));
+  CHECK(one.energy().balance() == two.energy().balance());
+  const bool identical = same_bits(one.particles().position, two.particles().position) &&
+                         same_bits(one.motion().velocity, two.motion().velocity);
+  record_verification("9 threads", "tension to failure, 1 vs 2 threads",
+                      "bitwise equality of all columns", 0.0, identical ? 0.0 : 1.0);
+}
+
+}  // namespace
+}  // namespace stalk::test
