@@ -8,5 +8,6 @@ namespace stalk::apps {
 void add_build_command(CLI::App& app);
 void add_explain_command(CLI::App& app);
 void add_list_command(CLI::App& app);
+void add_run_command(CLI::App& app);
 
 }  // namespace stalk::apps

@@ -5,6 +5,7 @@
 #include "apps/commands.h"
 #include "config/schema.h"
 #include "material/material.h"
+#include "scene/scene.h"
 #include "specimen/specimen_spec.h"
 
 namespace stalk::apps {
@@ -42,21 +43,25 @@ void run_explain(const ExplainOptions& o) {
                  "*required* must be given; the others take the default shown, or none (—).\n\n";
     std::cout << config::markdown_reference(specimen::specimen_schema(), "Specimen files") << "\n"
               << config::markdown_reference(material::material_schema(), "Material files") << "\n"
-              << config::markdown_reference(material::interactions_schema(), "Interaction file");
+              << config::markdown_reference(material::interactions_schema(), "Interaction file")
+              << "\n"
+              << config::markdown_reference(scene::scene_schema(), "Scene files (stalk run)");
     return;
   }
   if (o.key.empty()) {
     std::cout << "specimen keys: " << specimen::specimen_schema().key_list()
               << "\nmaterial keys: " << material::material_schema().key_list()
+              << "\nscene keys: " << scene::scene_schema().key_list()
               << "\nrun `stalk explain KEY` (e.g. outline.diameter) or `stalk explain "
                  "--markdown`\n";
     return;
   }
   const config::Key* k = find_key(specimen::specimen_schema(), o.key);
   if (k == nullptr) k = find_key(material::material_schema(), o.key);
+  if (k == nullptr) k = find_key(scene::scene_schema(), o.key);
   if (k == nullptr)
     throw base::InputError({"command line"}, o.key,
-                           "no such key in the specimen or material schema");
+                           "no such key in the specimen, material or scene schema");
   std::cout << o.key << ": " << k->description << "\n  expected: " << k->expected() << "\n";
   if (k->default_text) std::cout << "  default: " << *k->default_text << "\n";
   if (k->is_required) std::cout << "  required\n";

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   apps::add_build_command(app);
   apps::add_explain_command(app);
   apps::add_list_command(app);
+  apps::add_run_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,7 +14,28 @@ target_compile_definitions(stalk_tests PRIVATE
   STALK_BINARY="$<TARGET_FILE:stalk>"
   STALK_VERIFICATION_DIR="${CMAKE_CURRENT_BINARY_DIR}/verification")
 add_dependencies(stalk_tests stalk)
-catch_discover_tests(stalk_tests)
+catch_discover_tests(stalk_tests PROPERTIES FIXTURES_SETUP verification_results
+                                             FIXTURES_REQUIRED verification_clean)
+
+# docs/verification.md is the table of measured errors the verification tests record.
+add_test(NAME verification.clean_results
+         COMMAND ${CMAKE_COMMAND} -E rm -rf "${CMAKE_CURRENT_BINARY_DIR}/verification")
+set_tests_properties(verification.clean_results PROPERTIES FIXTURES_SETUP verification_clean)
+add_test(NAME docs.verification_table_is_measured
+         COMMAND ${CMAKE_COMMAND} -DRESULTS=${CMAKE_CURRENT_BINARY_DIR}/verification
+                 -DHEADER=${CMAKE_CURRENT_SOURCE_DIR}/verification_header.md
+                 -DDOC=${PROJECT_SOURCE_DIR}/docs/verification.md
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verification.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/assemble_verification.cmake)
+set_tests_properties(docs.verification_table_is_measured PROPERTIES
+                     FIXTURES_REQUIRED "verification_results;verification_clean")
+
+# No heap allocation inside the step loop.
+add_executable(stalk_alloc_test alloc/no_allocation_test.cpp)
+target_include_directories(stalk_alloc_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(stalk_alloc_test PRIVATE stalk::lib stalk_warnings)
+target_compile_definitions(stalk_alloc_test PRIVATE STALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME engine.no_allocation_in_step_loop COMMAND stalk_alloc_test)
 
 add_subdirectory(config)
 

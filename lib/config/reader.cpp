@@ -180,6 +180,18 @@ void Reader::validate() const {
         }
         break;
       }
+      case Kind::vector: {
+        if (!value.IsSequence() || value.size() != 3)
+          throw base::InputError(value_where, path,
+                                 "expected " + k->expected() + ", found " + shown(value));
+        for (std::size_t i = 0; i < 3; ++i) {
+          double v = 0;
+          const std::string item = path + "[" + std::to_string(i) + "]";
+          if (std::string e = to_number(*k, value[i], v); !e.empty())
+            throw base::InputError(doc_->locate(item, value[i]), item, e);
+        }
+        break;
+      }
       case Kind::map:
         Reader(doc_, k->element, value, path, where).validate();
         break;
@@ -242,6 +254,15 @@ double Reader::number(std::string_view key) const {
 std::optional<double> Reader::maybe_number(std::string_view key) const {
   if (!has(key) && !declared(key).default_text) return std::nullopt;
   return number(key);
+}
+
+base::Vec3 Reader::vector(std::string_view key) const {
+  const Key& k = declared(key);
+  const YAML::Node v = effective(key);
+  base::Vec3 out;
+  for (std::size_t i = 0; i < 3; ++i)
+    to_number(k, v[i], out[static_cast<Eigen::Index>(i)]);
+  return out;
 }
 
 long Reader::integer(std::string_view key) const {

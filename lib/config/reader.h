@@ -13,6 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "base/vec3.h"
 #include "config/document.h"
 #include "config/schema.h"
 
@@ -26,6 +27,7 @@ class Reader {
   bool has(std::string_view key) const;  ///< present in the file (defaults do not count)
   double number(std::string_view key) const;
   std::optional<double> maybe_number(std::string_view key) const;
+  base::Vec3 vector(std::string_view key) const;
   long integer(std::string_view key) const;
   bool boolean(std::string_view key) const;
   std::string text(std::string_view key) const;

@@ -32,6 +32,8 @@ std::string kind_word(const Key& k) {
       return "map";
     case Kind::list:
       return k.element_kind == Kind::text ? "list of text" : "list of maps";
+    case Kind::vector:
+      return "vector of 3: " + (k.dimension.is_none() ? std::string("numbers") : dimension_word(k.dimension));
   }
   return "";
 }
@@ -46,6 +48,8 @@ std::string dimension_word(const base::Dimension& d) {
   if (d == dim::time) return "time";
   if (d == dim::angle) return "angle";
   if (d == dim::velocity) return "velocity";
+  if (d == dim::acceleration) return "acceleration";
+  if (d == dim::angular_velocity) return "angular velocity";
   if (d == dim::force) return "force";
   if (d == dim::pressure) return "pressure";
   if (d == dim::density) return "density";
@@ -56,7 +60,8 @@ std::string dimension_word(const base::Dimension& d) {
 std::string Key::range_text() const {
   const bool lo = min > -std::numeric_limits<double>::infinity();
   const bool hi = max < std::numeric_limits<double>::infinity();
-  const base::Dimension d = kind == Kind::number ? dimension : base::Dimension{};
+  const base::Dimension d =
+      kind == Kind::number || kind == Kind::vector ? dimension : base::Dimension{};
   if (lo && hi)
     return fmt::format("{}{:g}, {:g}{}{}", min_open ? "(" : "[", min, max, max_open ? ")" : "]",
                        d.is_none() ? "" : " " + base::si_symbol(d));
@@ -97,6 +102,11 @@ std::string Key::expected() const {
       return "a map of keys";
     case Kind::list:
       return element_kind == Kind::text ? "a list of text" : "a list of maps";
+    case Kind::vector:
+      return dimension.is_none()
+                 ? std::string("a list of 3 numbers")
+                 : fmt::format("a list of 3 components, each a {} (a number in {} or text with a unit)",
+                               dimension_word(dimension), base::si_symbol(dimension));
   }
   return "";
 }
@@ -111,6 +121,11 @@ Key& Schema::add(std::string name, Kind kind) {
 
 Key& Schema::number(std::string name, base::Dimension dimension) {
   Key& k = add(std::move(name), Kind::number);
+  k.dimension = dimension;
+  return k;
+}
+Key& Schema::vector(std::string name, base::Dimension dimension) {
+  Key& k = add(std::move(name), Kind::vector);
   k.dimension = dimension;
   return k;
 }

@@ -19,13 +19,13 @@ namespace stalk::config {
 
 class Schema;
 
-enum class Kind { number, integer, boolean, text, choice, map, list };
+enum class Kind { number, integer, boolean, text, choice, map, list, vector };
 
 /// One declared key. Built fluently through Schema's adders.
 struct Key {
   std::string name;
   Kind kind = Kind::number;
-  base::Dimension dimension;  ///< numbers: the physical dimension of the value
+  base::Dimension dimension;  ///< numbers and vectors: the physical dimension of the value
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_open = false;                    ///< true: value must be > min (else >= min)
@@ -62,6 +62,8 @@ class Schema {
   Schema& operator=(const Schema&) = delete;
 
   Key& number(std::string name, base::Dimension dimension);
+  /// Three components, each a number in SI or text with a unit: [0, 0, -9.81 m/s^2].
+  Key& vector(std::string name, base::Dimension dimension);
   Key& integer(std::string name);
   Key& boolean(std::string name);
   Key& text(std::string name);

@@ -35,6 +35,7 @@ void VerletList::build(const std::vector<base::Vec3>& position, const std::vecto
     const auto c = static_cast<std::int64_t>((p[d] - lo[d]) / cell);
     return std::clamp<std::int64_t>(c, 0, dims[d] - 1);
   };
+  if (cell_start_.capacity() < n_cells + 1) cell_start_.reserve(2 * n_cells + 2);  // headroom
   cell_start_.assign(n_cells + 1, 0);
   cell_of_.resize(n);
   for (std::size_t a = 0; a < n; ++a) {

@@ -37,6 +37,19 @@ void Simulation::build_bond_adjacency() {
   adjacency(particles_.size(), bonds_.i, &bonds_.j, bond_offset_, bond_entry_);
 }
 
+namespace {
+
+/// Keeps a quarter of headroom in the pair buffers, so that a list that grows a little
+/// between rebuilds does not reallocate inside the step loop.
+template <class Store>
+void reserve_headroom(Store& a, Store& b, std::size_t n) {
+  const std::size_t want = n + n / 4 + 64;
+  for (Store* s : {&a, &b})
+    if (s->tangential_spring.capacity() < want) s->reserve(want + want / 4);
+}
+
+}  // namespace
+
 void Simulation::rebuild() {
   const std::size_t n = particles_.size();
   verlet_.build(particles_.position, reach_, new_i_, new_j_);
@@ -61,6 +74,10 @@ void Simulation::rebuild() {
       spare_contacts_.push_new(a, b, bond);
   }
   std::swap(contacts_, spare_contacts_);
+  reserve_headroom(contacts_, spare_contacts_, contacts_.size());
+  if (new_i_.capacity() < contacts_.size() + contacts_.size() / 4 + 64) {
+    new_i_.reserve(2 * contacts_.size() + 64), new_j_.reserve(2 * contacts_.size() + 64);
+  }
 
   // Particle–tool pairs within the contact radius plus the skin, in (tool, particle) order.
   spare_tool_contacts_.clear();
@@ -88,7 +105,10 @@ void Simulation::rebuild() {
     }
   }
   std::swap(tool_contacts_, spare_tool_contacts_);
+  reserve_headroom(tool_contacts_, spare_tool_contacts_, tool_contacts_.size());
 
+  contact_entry_.reserve(2 * contacts_.i.capacity());
+  tool_entry_.reserve(tool_contacts_.particle.capacity());
   adjacency(n, contacts_.i, &contacts_.j, contact_offset_, contact_entry_);
   adjacency(n, tool_contacts_.particle, nullptr, tool_offset_, tool_entry_);
   std::copy(particles_.position.begin(), particles_.position.end(),

@@ -47,6 +47,11 @@ struct ContactStore {
 
   std::size_t size() const { return i.size(); }
 
+  void reserve(std::size_t n) {
+    i.reserve(n), j.reserve(n), bond.reserve(n), tangential_spring.reserve(n), overlap.reserve(n);
+    normal_force.reserve(n), force.reserve(n), torque_i.reserve(n), torque_j.reserve(n);
+    energy.reserve(n);
+  }
   void clear() {
     i.clear(), j.clear(), bond.clear(), tangential_spring.clear(), overlap.clear();
     normal_force.clear(), force.clear(), torque_i.clear(), torque_j.clear(), energy.clear();
@@ -91,6 +96,11 @@ struct ToolContactStore {
 
   std::size_t size() const { return particle.size(); }
 
+  void reserve(std::size_t n) {
+    tool.reserve(n), particle.reserve(n), tangential_spring.reserve(n), overlap.reserve(n);
+    normal_force.reserve(n), force.reserve(n), torque.reserve(n), point.reserve(n);
+    energy.reserve(n);
+  }
   void clear() {
     tool.clear(), particle.clear(), tangential_spring.clear(), overlap.clear();
     normal_force.clear(), force.clear(), torque.clear(), point.clear(), energy.clear();

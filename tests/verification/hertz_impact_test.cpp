@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "contact/hertz_mindlin.h"
-#include "support.h"
+#include "sim_support.h"
 
 using namespace stalk;
 using contact::HertzMindlinPair;
@@ -163,6 +163,7 @@ TEST_CASE("the reference RK4 reproduces Antypov and Elliott's relation without t
 
 TEST_CASE("EDEM-damped impacts match an independent RK4 integration of the same ODE",
           "[contact][verification]") {
+  double worst = 0.0;
   for (const Target t : {Target::wall, Target::sphere}) {
     for (int k = 1; k <= 9; ++k) {
       const double e = 0.1 * k, v = 1.0;
@@ -175,12 +176,16 @@ TEST_CASE("EDEM-damped impacts match an independent RK4 integration of the same 
           t == Target::wall ? "wall" : "sphere", e, kernel, reference,
           100 * (kernel / reference - 1));
       STALK_CHECK_REL(kernel, reference, 5e-3);
+      worst = std::max(worst, std::abs(kernel / reference - 1));
     }
   }
+  record_verification("2 restitution", "EDEM form, e = 0.1…0.9, wall and sphere (worst)",
+                      "RK4 of the same clamped ODE", 5e-3, worst);
 }
 
 TEST_CASE("the exact-restitution damping gives the input restitution at any speed",
           "[contact][verification]") {
+  double worst = 0.0;
   for (const Target t : {Target::wall, Target::sphere}) {
     for (const double e : {0.1, 0.3, 0.5, 0.7, 0.9}) {
       const auto pair = pair_for(t, e, contact::DampingForm::exact_restitution);
@@ -191,7 +196,11 @@ TEST_CASE("the exact-restitution damping gives the input restitution at any spee
             "(error %+.4f %%)\n",
             t == Target::wall ? "wall" : "sphere", v, e, measured, 100 * (measured / e - 1));
         STALK_CHECK_REL(measured, e, 0.01);
+        worst = std::max(worst, std::abs(measured / e - 1));
       }
     }
   }
+  record_verification("2 restitution",
+                      "exact option, e = 0.1…0.9, v = 0.1 and 3 m/s, wall and sphere (worst)",
+                      "input e", 0.01, worst);
 }
