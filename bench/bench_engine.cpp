@@ -1,0 +1,107 @@
+// Engine throughput: the default specimen in three-point bending under a moving indenter, the
+// identical scene that bench/yade/yade_bend.py runs in YADE (same spheres, bonds, step, number
+// of steps, tool motion; bench/yade/README.md). The scene file comes from
+//   bench/yade/make_scene.py out/default --out out/default/scene.json
+// and is passed as STALK_BENCH_SCENE (default: out/default/scene.json). Counters:
+// particle_steps/s and bond_updates/s, for 1 and 2 threads.
+#include <cstdlib>
+#include <fstream>
+
+#include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
+
+#include "material/material.h"
+#include "sim/simulation.h"
+#include "tool/shape.h"
+
+namespace {
+
+using namespace stalk;
+
+struct BenchScene {
+  nlohmann::json j;
+  bool ok = false;
+};
+
+const BenchScene& scene() {
+  static const BenchScene s = [] {
+    BenchScene out;
+    const char* env = std::getenv("STALK_BENCH_SCENE");
+    std::ifstream in(env ? env : STALK_SOURCE_DIR "/out/default/scene.json");
+    if (!in) return out;
+    out.j = nlohmann::json::parse(in);
+    out.ok = true;
+    return out;
+  }();
+  return s;
+}
+
+sim::Simulation make(const nlohmann::json& j, int threads) {
+  material::Library library;
+  const auto folder = std::filesystem::path(STALK_SOURCE_DIR) / "specimens";
+  // The sphere material of the scene (the bast's G, ν, ρ) and steel for the boxes.
+  material::Material grain = library.material("tomato_bast", folder, {}, "grain");
+  grain.shear_modulus = j["shear_modulus"], grain.poisson_ratio = j["poisson_ratio"];
+  grain.density = j["density"];
+  const material::Material steel = library.material("steel", folder, {}, "steel");
+  auto table = sim::make_material_table({grain, steel}, library.interactions(folder));
+  store::ParticleStore ps;
+  for (const auto& p : j["particles"]) {
+    ps.position.push_back({p[0], p[1], p[2]});
+    ps.radius.push_back(p[3]), ps.contact_radius.push_back(p[3]), ps.mass.push_back(p[4]);
+    ps.material.push_back(0), ps.layer.push_back(0);
+    ps.section.push_back(store::SectionKind::internode), ps.ring.push_back(0);
+    ps.station.push_back(0);
+  }
+  store::BondStore bs;
+  for (const auto& b : j["bonds"]) {
+    bs.i.push_back(b[0]), bs.j.push_back(b[1]), bs.family.push_back(0), bs.radius.push_back(b[2]);
+    bs.normal_stiffness.push_back(b[3]), bs.shear_stiffness.push_back(b[4]);
+    bs.critical_normal_stress.push_back(b[5]), bs.critical_shear_stress.push_back(b[6]);
+    bs.status.push_back(store::BondStatus::intact);
+  }
+  sim::Settings s;
+  s.time_step = j["time_step"];
+  s.n_threads = threads;
+  sim::Simulation sim(std::move(ps), std::move(bs), std::move(table), s);
+  for (const auto& box : j["boxes"]) {
+    tool::Tool t(box["name"], tool::make_box({box["half_extents"][0], box["half_extents"][1],
+                                              box["half_extents"][2]}),
+                 1, {box["center"][0], box["center"][1], box["center"][2]});
+    t.motion().velocity = {box["velocity"][0], box["velocity"][1], box["velocity"][2]};
+    sim.add_tool(std::move(t));
+  }
+  return sim;
+}
+
+void BM_BendDefault(benchmark::State& state) {
+  const BenchScene& sc = scene();
+  if (!sc.ok) {
+    state.SkipWithError("no scene: run bench/yade/make_scene.py out/default first");
+    return;
+  }
+  const int threads = static_cast<int>(state.range(0));
+  const long steps = sc.j["n_steps"];
+  double force = 0;
+  std::size_t n = 0, b = 0, broken = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    sim::Simulation sim = make(sc.j, threads);
+    state.ResumeTiming();
+    sim.run(steps);
+    state.PauseTiming();
+    n = sim.particles().size(), b = sim.bonds().size(), broken = sim.n_broken_bonds();
+    for (const auto& t : sim.tools())
+      if (t.name() == "indenter") force = t.sensor().force.norm();
+    state.ResumeTiming();
+  }
+  state.counters["particle_steps/s"] = benchmark::Counter(
+      static_cast<double>(n) * steps, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["bond_updates/s"] = benchmark::Counter(
+      static_cast<double>(b - broken) * steps, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["indenter_force_N"] = force;
+  state.counters["steps"] = static_cast<double>(steps);
+}
+BENCHMARK(BM_BendDefault)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
