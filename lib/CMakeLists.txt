@@ -5,11 +5,20 @@ set(embedded_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_files.cpp")
 stalk_embed("${embedded_cpp}" "${PROJECT_SOURCE_DIR}" ${embedded_inputs})
 
 file(GLOB_RECURSE lib_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+# The one file that includes CGAL is built on its own, so that CGAL's compile options
+# (-frounding-math) stay off the rest of the library; linking the object library adds its
+# objects and, as link-only dependencies, CGAL's libraries (gmp, mpfr).
+set(cgal_sources "${CMAKE_CURRENT_SOURCE_DIR}/tool/mesh_shape.cpp")
+list(REMOVE_ITEM lib_sources ${cgal_sources})
+add_library(stalk_cgal OBJECT ${cgal_sources})
+target_include_directories(stalk_cgal PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(stalk_cgal PRIVATE Eigen3::Eigen CGAL::CGAL stalk_warnings)
+
 add_library(stalk_lib ${lib_sources}
   "${embedded_cpp}")
 target_include_directories(stalk_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(stalk_lib
   PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE stalk_warnings ${VTK_LIBRARIES})
+  PRIVATE stalk_warnings ${VTK_LIBRARIES} stalk_cgal)
 vtk_module_autoinit(TARGETS stalk_lib MODULES ${VTK_LIBRARIES})
 add_library(stalk::lib ALIAS stalk_lib)

@@ -11,6 +11,54 @@
 //   mesh      a triangle surface (STL, OFF, OBJ via CGAL) queried through an AABB tree; the
 //             triangles' winding gives the outside (counter-clockwise seen from outside).
 // Signed distance: > 0 outside the solid, < 0 inside (the depth below the nearest face).
+//
+// Equations (p the query point, q its closest surface point, d the signed distance):
+//   outside: d = |p − q| > 0, n = (p − q)/d; at an edge or corner this is the direction from the
+//            edge or corner to p, not a face normal.
+//   inside:  d = −(distance to the nearest face), n = that face's outward normal (= (q − p)/|d|).
+//            Ties go to the first face in a fixed order (x before y before z; the cap before the
+//            side; the lower edge index), so results are deterministic.
+//   plane:     d = z.
+//   box:       u = |p| − h (per axis); outside (any u > 0): q = clamp(p, −h, h); inside:
+//              d = max_k u_k, n = sign(p_k) e_k for that k.
+//   cylinder and prism: d2 the signed distance of (x, y) to the profile (disc: √(x² + y²) − R;
+//              convex polygon: inside max over edges of (p − vᵢ)·nᵢ, the polygon being the
+//              intersection of its edges' half-planes; outside the distance to the nearest edge
+//              segment), dz = |z| − h; d = √(d2² + dz²) when both are > 0 (the rim), else
+//              max(d2, dz). On the cylinder's axis the side normal is +x by convention.
+//   wedge:     the prism with profile (0, 0), (t/2, b), (t/2, H), (−t/2, H), (−t/2, b),
+//              b = (t/2)/tan(θ/2) the bevel height: bevel normals (±cos(θ/2), −sin(θ/2)).
+//   mesh:      q the closest point of the nearest triangle (CGAL AABB tree, then the Voronoi
+//              region of that triangle: Ericson, Real-Time Collision Detection, 2005, §5.1.5);
+//              in a face's interior d = (p − a)·n_face; on an edge or vertex
+//              d = ±|p − q| with the sign of (p − q)·N, N the angle-weighted pseudo-normal
+//              (edge: sum of the two faces' normals; vertex: Σ αᵢ nᵢ, αᵢ the face angles there),
+//              which gives the right sign for a closed, consistently oriented mesh (Bærentzen &
+//              Aanæs, "Signed distance computation using the angle weighted pseudonormal",
+//              IEEE TVCG 11 (2005) 243). Closer to an edge or vertex than 1e-12 of the mesh
+//              box's diagonal, p − q is rounding noise and n is the normalised pseudo-normal.
+// Validity and limits:
+//   - prism profiles must be strictly convex and counter-clockwise (every turn left by more than
+//     1e-12 of the edges' lengths' product, one full turn in all); wedges need 0 < θ < π and
+//     H > b. Factories throw std::invalid_argument with the reason.
+//   - closest() gives one nearest point. For the convex shapes that is the whole contact; a
+//     sphere in a concave corner of a mesh, touching two walls, sees only the nearer one.
+//   - meshes: vertices with equal coordinates are merged (STL repeats them per triangle);
+//     triangles with |e1 × e2| ≤ 1e-12 (longest edge)² are dropped; two triangles that run
+//     along an edge the same way (a flipped triangle) are refused. The sign is only meaningful
+//     for closed, consistently wound meshes; vertices that differ by rounding are not merged,
+//     so a soup with cracks gives wrong signs near them. An open mesh (e.g. a plane of two
+//     triangles) calls "inside" whatever lies behind its faces, also past its border. Polygons
+//     of more than 3 vertices in OFF/OBJ are split as fans from their first vertex (right for
+//     convex polygons).
+//   - closest() allocates nothing: CGAL's default starting guess for the tree search comes from
+//     a k-d tree whose search allocates, so it is switched off and the guess is taken from a
+//     fixed 8 × 8 × 8 grid of precomputed closest points over the mesh's box instead.
+//   - shapes are immutable after construction; closest() may be called from several threads.
+//   - cost of closest() (one core, -O3): plane 3 ns, box and cylinder 15-20 ns, prism and wedge
+//     60-65 ns (5 vertices); mesh 0.35 µs for a 12-triangle cube, about 1-2.5 µs for points
+//     within 5 % of the radius of a 1k-16k-triangle sphere, 13 µs at 260k: CGAL's traversal
+//     (boxes against the query ball) dominates, not the starting guess.
 #pragma once
 
 #include <array>
@@ -59,8 +107,8 @@ std::unique_ptr<Shape> make_prism(std::vector<Vec2> profile, double half_length)
 /// |z| ≤ h. Above the bevel the faces are x = ±t/2.
 std::unique_ptr<Shape> make_wedge(double thickness, double edge_angle, double height,
                                   double half_length);
-/// Triangle surface; vertices and index triples (std::invalid_argument for bad indices or
-/// no triangles).
+/// Triangle surface; vertices and index triples (std::invalid_argument for bad indices, no
+/// triangles or windings that disagree).
 std::unique_ptr<Shape> make_mesh(std::vector<Vec3> vertices,
                                  std::vector<std::array<std::size_t, 3>> triangles);
 /// A mesh read from an STL, OFF or OBJ file (std::runtime_error naming the file on failure).
