@@ -34,13 +34,17 @@ void append_row(std::string& csv, const scene::Scene& s, const sim::Simulation& 
 }
 
 nlohmann::json energy_json(const sim::Energy& e) {
-  return {{"kinetic", e.kinetic},         {"bond_strain", e.bond_strain},
-          {"contact_strain", e.contact_strain}, {"potential", e.potential},
-          {"tool_work", e.tool_work},     {"grip_work", e.grip_work},
+  return {{"kinetic", e.kinetic},
+          {"bond_strain", e.bond_strain},
+          {"contact_strain", e.contact_strain},
+          {"potential", e.potential},
+          {"tool_work", e.tool_work},
+          {"grip_work", e.grip_work},
           {"dissipated_contact", e.dissipated_contact},
           {"dissipated_damping", e.dissipated_damping},
           {"dissipated_bond_damping", e.dissipated_bond_damping},
-          {"broken_bonds", e.broken_bonds}, {"balance", e.balance()}};
+          {"broken_bonds", e.broken_bonds},
+          {"balance", e.balance()}};
 }
 
 void run_scene(const RunOptions& o) {
@@ -73,7 +77,8 @@ void run_scene(const RunOptions& o) {
   } catch (const base::NumericalError& e) {
     failure = e.what();
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   const sim::Energy end = sim.energy();
   nlohmann::json j = {
@@ -89,7 +94,8 @@ void run_scene(const RunOptions& o) {
       {"time", sim.time()},
       {"time_step", sim.time_step()},
       {"time_step_limits",
-       {{"rayleigh", sim.limits().rayleigh}, {"bond_stable", sim.limits().bond_stable},
+       {{"rayleigh", sim.limits().rayleigh},
+        {"bond_stable", sim.limits().bond_stable},
         {"automatic", sim.limits().automatic}}},
       {"threads", s.settings.n_threads},
       {"broken_bonds", sim.n_broken_bonds()},
@@ -120,8 +126,9 @@ void run_scene(const RunOptions& o) {
 
 void add_run_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
-  CLI::App* cmd = app.add_subcommand("run", "Run a scene (particles, bonds, tools, grips) and "
-                                            "record its time series");
+  CLI::App* cmd = app.add_subcommand("run",
+                                     "Run a scene (particles, bonds, tools, grips) and "
+                                     "record its time series");
   cmd->add_option("scene", options->input.file, "Scene file")->required();
   cmd->add_option("--out,-o", options->out, "Output folder (default: out/<scene name>)");
   add_input_options(*cmd, options->input);

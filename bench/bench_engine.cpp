@@ -36,6 +36,10 @@ const BenchScene& scene() {
   return s;
 }
 
+base::Vec3 vec(const nlohmann::json& a) {
+  return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
+}
+
 sim::Simulation make(const nlohmann::json& j, int threads) {
   material::Library library;
   const auto folder = std::filesystem::path(STALK_SOURCE_DIR) / "specimens";
@@ -47,7 +51,7 @@ sim::Simulation make(const nlohmann::json& j, int threads) {
   auto table = sim::make_material_table({grain, steel}, library.interactions(folder));
   store::ParticleStore ps;
   for (const auto& p : j["particles"]) {
-    ps.position.push_back({p[0], p[1], p[2]});
+    ps.position.push_back(vec(p));
     ps.radius.push_back(p[3]), ps.contact_radius.push_back(p[3]), ps.mass.push_back(p[4]);
     ps.material.push_back(0), ps.layer.push_back(0);
     ps.section.push_back(store::SectionKind::internode), ps.ring.push_back(0);
@@ -65,10 +69,8 @@ sim::Simulation make(const nlohmann::json& j, int threads) {
   s.n_threads = threads;
   sim::Simulation sim(std::move(ps), std::move(bs), std::move(table), s);
   for (const auto& box : j["boxes"]) {
-    tool::Tool t(box["name"], tool::make_box({box["half_extents"][0], box["half_extents"][1],
-                                              box["half_extents"][2]}),
-                 1, {box["center"][0], box["center"][1], box["center"][2]});
-    t.motion().velocity = {box["velocity"][0], box["velocity"][1], box["velocity"][2]};
+    tool::Tool t(box["name"], tool::make_box(vec(box["half_extents"])), 1, vec(box["center"]));
+    t.motion().velocity = vec(box["velocity"]);
     sim.add_tool(std::move(t));
   }
   return sim;

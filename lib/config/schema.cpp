@@ -33,7 +33,8 @@ std::string kind_word(const Key& k) {
     case Kind::list:
       return k.element_kind == Kind::text ? "list of text" : "list of maps";
     case Kind::vector:
-      return "vector of 3: " + (k.dimension.is_none() ? std::string("numbers") : dimension_word(k.dimension));
+      return "vector of 3: " +
+             (k.dimension.is_none() ? std::string("numbers") : dimension_word(k.dimension));
   }
   return "";
 }
@@ -105,8 +106,9 @@ std::string Key::expected() const {
     case Kind::vector:
       return dimension.is_none()
                  ? std::string("a list of 3 numbers")
-                 : fmt::format("a list of 3 components, each a {} (a number in {} or text with a unit)",
-                               dimension_word(dimension), base::si_symbol(dimension));
+                 : fmt::format(
+                       "a list of 3 components, each a {} (a number in {} or text with a unit)",
+                       dimension_word(dimension), base::si_symbol(dimension));
   }
   return "";
 }

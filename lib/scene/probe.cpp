@@ -45,8 +45,9 @@ Probe parse_probe(const Scene& s, const std::string& name, const config::Reader&
   if (parts[0] == "energy" && parts.size() == 2) {
     for (const char* t : kEnergyTerms)
       if (parts[1] == t) return p.kind = Probe::Kind::energy, p.field = t, p;
-    return bad("expected an energy term: kinetic, bond_strain, contact_strain, potential, "
-               "tool_work, grip_work, dissipated or balance");
+    return bad(
+        "expected an energy term: kinetic, bond_strain, contact_strain, potential, "
+        "tool_work, grip_work, dissipated or balance");
   }
   const auto vector_field = [&](std::initializer_list<const char*> vectors,
                                 std::initializer_list<const char*> scalars) {
@@ -73,15 +74,17 @@ Probe parse_probe(const Scene& s, const std::string& name, const config::Reader&
     if (p.index < 0) {
       std::string names;
       if (is_tool)
-        for (const auto& t : s.tools) names += (names.empty() ? "" : ", ") + t.name;
+        for (const auto& t : s.tools)
+          names += (names.empty() ? "" : ", ") + t.name;
       else
-        for (const auto& g : s.grips) names += (names.empty() ? "" : ", ") + g.name;
+        for (const auto& g : s.grips)
+          names += (names.empty() ? "" : ", ") + g.name;
       return bad(fmt::format("no {} named '{}' (the scene has: {})", parts[0], who,
                              names.empty() ? "none" : names));
     }
-    const bool ok = is_tool ? vector_field({"force", "torque", "position", "velocity"},
-                                           {"work", "contacts"})
-                            : vector_field({"reaction", "velocity"}, {"work"});
+    const bool ok =
+        is_tool ? vector_field({"force", "torque", "position", "velocity"}, {"work", "contacts"})
+                : vector_field({"reaction", "velocity"}, {"work"});
     if (!ok)
       return bad(is_tool ? "expected tool.NAME.force|torque|position|velocity.x|y|z, or "
                            "tool.NAME.work|contacts"
@@ -101,8 +104,9 @@ Probe parse_probe(const Scene& s, const std::string& name, const config::Reader&
       return bad("expected particle.INDEX.position|velocity|angular_velocity|force|torque.x|y|z");
     return p;
   }
-  return bad("unknown series; expected time, step, bonds.broken, contacts.touching, "
-             "energy.TERM, tool.NAME.FIELD, grip.NAME.FIELD or particle.INDEX.FIELD");
+  return bad(
+      "unknown series; expected time, step, bonds.broken, contacts.touching, "
+      "energy.TERM, tool.NAME.FIELD, grip.NAME.FIELD or particle.INDEX.FIELD");
 }
 
 double sample(const sim::Simulation& sim, const Probe& p) {

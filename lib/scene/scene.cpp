@@ -38,8 +38,8 @@ config::Document load_specimen(const config::Reader& r, const config::Document& 
   std::string names;
   for (const auto& f : base::embedded_files())
     if (f.path.starts_with("specimens/"))
-      names += (names.empty() ? "" : ", ") +
-               std::filesystem::path(std::string(f.path)).stem().string();
+      names +=
+          (names.empty() ? "" : ", ") + std::filesystem::path(std::string(f.path)).stem().string();
   r.fail("specimen", "expected a specimen file (none at " + file.string() +
                          ") or a built-in specimen (" + names + "), found '" + name + "'");
 }
@@ -190,10 +190,9 @@ Scene read_scene(const config::Document& doc, const material::Library& library) 
   st.skin = r.maybe_number("skin").value_or(0.0);
   st.n_threads = static_cast<int>(r.integer("threads"));
   s.damping = r.text("contact_damping") == "edem" ? contact::DampingForm::edem
-                                                   : contact::DampingForm::exact_restitution;
+                                                  : contact::DampingForm::exact_restitution;
   if (r.has("specimen")) {
-    specimen::Specimen sp =
-        specimen::build(specimen::read_spec(load_specimen(r, doc), library));
+    specimen::Specimen sp = specimen::build(specimen::read_spec(load_specimen(r, doc), library));
     s.warnings.insert(s.warnings.end(), sp.spec.warnings.begin(), sp.spec.warnings.end());
     s.materials = sp.spec.materials;
     s.particles = std::move(sp.particles);
@@ -222,11 +221,11 @@ Scene read_scene(const config::Document& doc, const material::Library& library) 
                                s.materials[static_cast<std::size_t>(b)].name));
     for (const auto& t : s.tools)
       if (!table.has_pair(a, t.material))
-        r.fail("tools", fmt::format("no interaction parameters for {} – {} (tool {}) in "
-                                    "interactions.yaml",
-                                    s.materials[static_cast<std::size_t>(a)].name,
-                                    s.materials[static_cast<std::size_t>(t.material)].name,
-                                    t.name));
+        r.fail("tools",
+               fmt::format("no interaction parameters for {} – {} (tool {}) in "
+                           "interactions.yaml",
+                           s.materials[static_cast<std::size_t>(a)].name,
+                           s.materials[static_cast<std::size_t>(t.material)].name, t.name));
   }
   const auto limits = sim::time_step_limits(s.particles, s.bonds, table, st.density_scaling,
                                             st.rayleigh_fraction, st.bond_fraction);
@@ -243,8 +242,8 @@ Scene read_scene(const config::Document& doc, const material::Library& library) 
 
   const config::Reader record = r.map("record");
   s.record_interval = record.maybe_number("interval").value_or(s.duration / 1000.0);
-  const auto names = record.has("series") ? record.text_list("series")
-                                          : std::vector<std::string>{"time"};
+  const auto names =
+      record.has("series") ? record.text_list("series") : std::vector<std::string>{"time"};
   for (std::size_t k = 0; k < names.size(); ++k)
     s.series.push_back(parse_probe(s, names[k], record, k));
   return s;

@@ -41,18 +41,18 @@ struct ToolSpec {
   double rotation_angle = 0.0;  ///< rad
   Vec3 velocity = Vec3::Zero();
   Vec3 angular_velocity = Vec3::Zero();
-  Vec3 half_extents = Vec3::Zero();     ///< box
-  double radius = 0.0, length = 0.0;    ///< cylinder; wedge and prism length along z
+  Vec3 half_extents = Vec3::Zero();   ///< box
+  double radius = 0.0, length = 0.0;  ///< cylinder; wedge and prism length along z
   double thickness = 0.0, edge_angle = 0.0, height = 0.0;  ///< wedge
-  std::filesystem::path file;  ///< mesh
-  double scale = 1.0;          ///< mesh: factor to metres
+  std::filesystem::path file;                              ///< mesh
+  double scale = 1.0;                                      ///< mesh: factor to metres
 };
 
 struct GripSpec {
   std::string name;
-  int axis = 2;                  ///< 0 x, 1 y, 2 z
-  std::optional<double> below;   ///< particles with coordinate < below ...
-  std::optional<double> above;   ///< ... or > above
+  int axis = 2;                 ///< 0 x, 1 y, 2 z
+  std::optional<double> below;  ///< particles with coordinate < below ...
+  std::optional<double> above;  ///< ... or > above
   Vec3 velocity = Vec3::Zero();
   bool holds_spin = true;
   std::vector<std::uint32_t> particles;  ///< resolved when read

@@ -68,12 +68,16 @@ struct SceneSchemas {
     tool.number("radius", length).above(0).doc("cylinder: radius.");
     tool.number("length", length).above(0).doc("cylinder, wedge: length along z.");
     tool.number("thickness", length).above(0).doc("wedge: thickness along x.");
-    tool.number("edge_angle", angle).above(0).below(3.14159265358979).doc(
-        "wedge: included angle of the edge (the paper's insert: 30 deg).");
+    tool.number("edge_angle", angle)
+        .above(0)
+        .below(3.14159265358979)
+        .doc("wedge: included angle of the edge (the paper's insert: 30 deg).");
     tool.number("height", length).above(0).doc("wedge: height along y above the tip.");
     tool.text("file").doc("mesh: STL, OFF or OBJ file, relative to the scene's folder.");
-    tool.number("scale", none).above(0).fallback("1").doc(
-        "mesh: factor from the file's units to metres (0.001 for millimetres).");
+    tool.number("scale", none)
+        .above(0)
+        .fallback("1")
+        .doc("mesh: factor from the file's units to metres (0.001 for millimetres).");
 
     grip.text("name").required().doc("Name used in series (`grip.NAME.reaction.z`).");
     grip.choice("axis", {"x", "y", "z"}).fallback("z").doc("Axis along which the zone is cut.");
@@ -84,8 +88,9 @@ struct SceneSchemas {
         .fallback("true")
         .doc("true: the particles do not turn (a clamp); false: they turn freely (a pin).");
 
-    record.number("interval", time).above(0).doc(
-        "Time between samples. Default: a thousandth of the duration.");
+    record.number("interval", time)
+        .above(0)
+        .doc("Time between samples. Default: a thousandth of the duration.");
     record.text_list("series").doc(
         "Columns: time, step, bonds.broken, contacts.touching, energy.TERM (kinetic, "
         "bond_strain, contact_strain, potential, tool_work, grip_work, dissipated, balance), "
@@ -96,34 +101,55 @@ struct SceneSchemas {
     root.text("name").required().doc("Name of the scene (the default output folder).");
     root.text("description").doc("One line on what the scene is.");
     root.number("duration", time).above(0).required().doc("Simulated time.");
-    root.number("time_step", time).above(0).doc(
-        "Fixed time step; an error above the bonds' stability limit. Default: automatic, the "
-        "smaller of rayleigh_fraction·T_R and bond_fraction·Δt_bond (DESIGN §7).");
-    root.number("rayleigh_fraction", none).above(0).at_most(1).fallback("0.2").doc(
-        "Automatic step: fraction of the Rayleigh step.");
-    root.number("bond_fraction", none).above(0).at_most(1).fallback("0.5").doc(
-        "Automatic step: fraction of the bond stability limit 2/√λmax.");
+    root.number("time_step", time)
+        .above(0)
+        .doc(
+            "Fixed time step; an error above the bonds' stability limit. Default: automatic, the "
+            "smaller of rayleigh_fraction·T_R and bond_fraction·Δt_bond (DESIGN §7).");
+    root.number("rayleigh_fraction", none)
+        .above(0)
+        .at_most(1)
+        .fallback("0.2")
+        .doc("Automatic step: fraction of the Rayleigh step.");
+    root.number("bond_fraction", none)
+        .above(0)
+        .at_most(1)
+        .fallback("0.5")
+        .doc("Automatic step: fraction of the bond stability limit 2/√λmax.");
     root.vector("gravity", acceleration).fallback("[0, 0, 0]").doc("Gravity.");
-    root.number("local_damping", none).at_least(0).below(1).fallback("0").doc(
-        "Cundall's local (non-viscous) damping α; 0 is off.");
-    root.number("density_scaling", none).at_least(1).fallback("1").doc(
-        "Factor on every particle's inertia (mass for gravity is unchanged).");
-    root.number("bond_damping", none).at_least(0).fallback("0").doc(
-        "Bond dashpots, as a fraction ζ of critical damping; 0 is off, as in EDEM.");
-    root.boolean("bonded_pairs_contact").fallback("true").doc(
-        "Bonded pairs also feel Hertz–Mindlin when their physical spheres overlap (EDEM).");
-    root.choice("contact_damping", {"edem", "exact_restitution"}).fallback("edem").doc(
-        "Normal damping of Hertz–Mindlin: EDEM's form, or one that gives the input "
-        "restitution exactly for a Hertzian impact.");
-    root.number("skin", length).above(0).doc(
-        "Verlet skin of the neighbour list. Default: a quarter of the smallest radius.");
+    root.number("local_damping", none)
+        .at_least(0)
+        .below(1)
+        .fallback("0")
+        .doc("Cundall's local (non-viscous) damping α; 0 is off.");
+    root.number("density_scaling", none)
+        .at_least(1)
+        .fallback("1")
+        .doc("Factor on every particle's inertia (mass for gravity is unchanged).");
+    root.number("bond_damping", none)
+        .at_least(0)
+        .fallback("0")
+        .doc("Bond dashpots, as a fraction ζ of critical damping; 0 is off, as in EDEM.");
+    root.boolean("bonded_pairs_contact")
+        .fallback("true")
+        .doc("Bonded pairs also feel Hertz–Mindlin when their physical spheres overlap (EDEM).");
+    root.choice("contact_damping", {"edem", "exact_restitution"})
+        .fallback("edem")
+        .doc(
+            "Normal damping of Hertz–Mindlin: EDEM's form, or one that gives the input "
+            "restitution exactly for a Hertzian impact.");
+    root.number("skin", length)
+        .above(0)
+        .doc("Verlet skin of the neighbour list. Default: a quarter of the smallest radius.");
     root.integer("threads").at_least(1).at_most(256).fallback("1").doc(
         "OpenMP threads; the results are the same for any number.");
-    root.text("specimen").doc(
-        "A specimen file (relative to this file's folder) or the name of a built-in one "
-        "(tomato_shear_80mm); its particles and bonds come first, before `particles`.");
-    root.vector("initial_velocity", velocity).fallback("[0, 0, 0]").doc(
-        "Initial velocity of the specimen's particles.");
+    root.text("specimen")
+        .doc(
+            "A specimen file (relative to this file's folder) or the name of a built-in one "
+            "(tomato_shear_80mm); its particles and bonds come first, before `particles`.");
+    root.vector("initial_velocity", velocity)
+        .fallback("[0, 0, 0]")
+        .doc("Initial velocity of the specimen's particles.");
     root.list("particles", particle).doc("Spheres, after the specimen's.");
     root.list("bonds", bond).doc("Bonds between listed particles.");
     root.list("tools", tool).doc("Rigid tools.");

@@ -22,26 +22,34 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void* operator new[](std::size_t n) {
+  return operator new(n);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 int main() {
   using namespace stalk;
   const std::filesystem::path src = STALK_SOURCE_DIR;
   material::Library library;
-  auto spec = specimen::build(
-      specimen::read_spec(config::Document::load_file(src / "specimens/tomato_shear_80mm.yaml"),
-                          library));
+  auto spec = specimen::build(specimen::read_spec(
+      config::Document::load_file(src / "specimens/tomato_shear_80mm.yaml"), library));
   auto materials = spec.spec.materials;
   materials.push_back(library.material("steel", src / "specimens", {}, "steel"));
   auto table = sim::make_material_table(materials, library.interactions(src / "specimens"));
   sim::Settings settings;
   settings.n_threads = 2;
-  sim::Simulation sim(std::move(spec.particles), std::move(spec.bonds), std::move(table),
-                      settings);
+  sim::Simulation sim(std::move(spec.particles), std::move(spec.bonds), std::move(table), settings);
   // A blade-like box pressing down at mid-length, and one end pulled along the axis.
   tool::Tool blade("blade", tool::make_box({7.5e-3, 10e-3, 20e-3}), 3, {0, 15.2e-3, 40e-3});
   blade.motion().velocity = {0, -1.0, 0};

@@ -179,8 +179,8 @@ TEST_CASE("EDEM-damped impacts match an independent RK4 integration of the same 
       worst = std::max(worst, std::abs(kernel / reference - 1));
     }
   }
-  record_verification("2 restitution", "EDEM form, e = 0.1…0.9, wall and sphere (worst)",
-                      "RK4 of the same clamped ODE", 5e-3, worst);
+  test::record_verification("2 restitution", "EDEM form, e = 0.1…0.9, wall and sphere (worst)",
+                            "RK4 of the same clamped ODE", 5e-3, worst);
 }
 
 TEST_CASE("the exact-restitution damping gives the input restitution at any speed",
@@ -200,7 +200,7 @@ TEST_CASE("the exact-restitution damping gives the input restitution at any spee
       }
     }
   }
-  record_verification("2 restitution",
-                      "exact option, e = 0.1…0.9, v = 0.1 and 3 m/s, wall and sphere (worst)",
-                      "input e", 0.01, worst);
+  test::record_verification("2 restitution",
+                            "exact option, e = 0.1…0.9, v = 0.1 and 3 m/s, wall and sphere (worst)",
+                            "input e", 0.01, worst);
 }
