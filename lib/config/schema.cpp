@@ -106,9 +106,8 @@ std::string Key::expected() const {
     case Kind::vector:
       return dimension.is_none()
                  ? std::string("a list of 3 numbers")
-                 : fmt::format(
-                       "a list of 3 components, each a {} (a number in {} or text with a unit)",
-                       dimension_word(dimension), base::si_symbol(dimension));
+                 : fmt::format("a list of 3 components of {} (numbers in {} or text with a unit)",
+                               dimension_word(dimension), base::si_symbol(dimension));
   }
   return "";
 }

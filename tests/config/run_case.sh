@@ -12,6 +12,7 @@
 #   # args:   ARGS   optional; extra arguments to `stalk build`, split like a shell does
 #                    (quotes group words; nothing is expanded or executed)
 #   # spec:   PATH   optional; build PATH instead of CASE_FILE (a file that does not exist)
+#   # command: NAME  optional; the subcommand, `build` (default) or `run` (CASE_FILE is a scene)
 #   # out:    MODE   optional; MODE is one of
 #                      file        WORK_DIR/out is created as a regular file before the run
 #                                  (so --out names a file); it must be left unchanged
@@ -49,7 +50,7 @@ fail() {
 [[ -f "$case_file" ]] || fail "no case file '$case_file'"
 
 # --- header ----------------------------------------------------------------------------------
-expect="" where="" args_line="" spec="$case_file" out_mode=""
+expect="" where="" args_line="" spec="$case_file" out_mode="" command=build
 have_expect=0
 while IFS= read -r line || [[ -n "$line" ]]; do
   [[ "$line" == \#* ]] || break
@@ -66,9 +67,14 @@ while IFS= read -r line || [[ -n "$line" ]]; do
     args) args_line=$value ;;
     spec) spec=$value ;;
     out) out_mode=$value ;;
+    command) command=$value ;;
   esac
 done < "$case_file"
 
+case "$command" in
+  build | run) ;;
+  *) fail "unknown '# command: $command' (expected 'build' or 'run')" ;;
+esac
 [[ $have_expect -eq 1 && -n "$expect" ]] || fail "the header has no '# expect: TEXT' line"
 case "$out_mode" in
   "" | file | below-file | empty) ;;
@@ -95,10 +101,10 @@ elif [[ -n "$out_mode" ]]; then
   [[ "$out_mode" == below-file ]] && out_arg="$out/sub"
 fi
 
-"$stalk" build "$spec" --out "$out_arg" "${args[@]}" > "$work/stdout" 2> "$work/stderr"
+"$stalk" "$command" "$spec" --out "$out_arg" "${args[@]}" > "$work/stdout" 2> "$work/stderr"
 rc=$?
 
-shown_cmd="$stalk build $spec --out $out_arg${args_line:+ $args_line}"
+shown_cmd="$stalk $command $spec --out $out_arg${args_line:+ $args_line}"
 report() {
   echo "command: $shown_cmd"
   echo "exit code: $rc"
