@@ -120,3 +120,66 @@ TEST_CASE("A rotated cluster gives the rotated motion", "[verification][conserva
 
 }  // namespace
 }  // namespace stalk::test
+
+namespace stalk::test {
+namespace {
+
+TEST_CASE("With every damping on, the energy bookkeeping still balances",
+          "[verification][conservation]") {
+  // Bond dashpots, local damping and a Hertz contact with EDEM damping: what the cluster loses
+  // must appear as dissipation, term by term.
+  SystemBuilder b;
+  b.add({0, 0, 0}, kR), b.add({2.0 * kR, 0, 0}, kR), b.add({4.0 * kR, 0, 0}, kR);
+  b.add({2.0 * kR, 1.99 * kR, 0}, kR);  // overlaps 1 and 2 slightly: a damped contact
+  b.bond(0, 1, 0.8 * kR, 1e12, 0.4e12), b.bond(1, 2, 0.8 * kR, 1e12, 0.4e12);
+  sim::Settings s;
+  s.bond_damping = 0.2, s.local_damping = 0.1;
+  auto base = make_simulation(b, two_materials(1e8, 0.3, 0.5, 0.3));
+  s.time_step = 0.05 * base.limits().bond_stable;
+  auto sim = make_simulation(b, two_materials(1e8, 0.3, 0.5, 0.3), s);
+  sim.motion().velocity[0] = {0, 0.05, 0}, sim.motion().angular_velocity[2] = {0, 0, 30};
+  sim.motion().velocity[3] = {0, -0.02, 0.01};
+  sim.refresh();
+  const double e0 = sim.energy().balance();
+  sim.run(50000);
+  const sim::Energy e = sim.energy();
+  INFO("dissipated: bond " << e.dissipated_bond_damping / e0 << ", local "
+                           << e.dissipated_damping / e0 << ", contact " << e.dissipated_contact / e0
+                           << ", kinetic left " << e.kinetic / e0);
+  CHECK(e.dissipated_bond_damping > 0.01 * e0);
+  CHECK(e.dissipated_damping > 0.05 * e0);
+  CHECK(e.dissipated_contact > 0.1 * e0);
+  CHECK(e.kinetic < 0.6 * e0);  // what is left is mostly the free sphere flying off
+  record_verification("7 conservation", "energy balance with bond, local and contact damping",
+                      "E(0), all dissipation counted", 1e-3, (e.balance() - e0) / e0);
+}
+
+TEST_CASE("Density scaling lengthens the step and leaves the statics alone",
+          "[verification][conservation]") {
+  // A bonded column under its weight, settled with local damping, with and without 100×
+  // density scaling: the same sag, a 10× longer automatic step.
+  const auto column = [] {
+    SystemBuilder b;
+    for (int k = 0; k < 6; ++k)
+      b.add({0, 0, 2.0 * kR * k}, kR);
+    for (std::uint32_t k = 0; k < 5; ++k)
+      b.bond(k, k + 1, 0.8 * kR, 1e10, 0.4e10);
+    return b;
+  };
+  double sag[2], step[2];
+  for (int scaled = 0; scaled < 2; ++scaled) {
+    sim::Settings s;
+    s.gravity = {0, 0, -9.81}, s.local_damping = 0.8, s.density_scaling = scaled ? 100 : 1;
+    auto sim = make_simulation(column(), two_materials(), s);
+    sim.add_grip("base", {0}, Vec3::Zero());
+    sim.run(scaled ? 20000 : 200000);
+    sag[scaled] = sim.particles().position[5].z() - 10 * kR;
+    step[scaled] = sim.time_step();
+  }
+  STALK_CHECK_REL(step[1], 10 * step[0], 1e-9);
+  record_verification("7 conservation", "static sag with density scaling 100", "unscaled run", 1e-6,
+                      (sag[1] - sag[0]) / sag[0]);
+}
+
+}  // namespace
+}  // namespace stalk::test
