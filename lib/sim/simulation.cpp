@@ -130,6 +130,7 @@ void Simulation::refresh() {
   const std::size_t n_breaks = breaks_.size();
   increment_dt_ = 0.0;
   rebuild();
+  size_partials();
   compute_forces();
   sensor_pass(false);
   increment_dt_ = dt_;
@@ -140,15 +141,33 @@ void Simulation::refresh() {
 }
 
 void Simulation::step() {
-  half_kick();
-  drift();
+  size_partials();
+  // 1–2: half kick and drift, fused per particle.
+  parallel_region(settings_.n_threads, [&] {
+    for_blocks(particles_.size(), [&](std::size_t blk, std::size_t begin, std::size_t end) {
+      part_.kick[blk] = kick_block(begin, end);
+      drift_block(blk, begin, end);
+    });
+  });
+  finish_drift();
   for (std::size_t t = 0; t < tools_.size(); ++t) {
     tools_[t].advance(dt_);
     tool_angle_since_build_[t] += tools_[t].motion().angular_velocity.norm() * dt_;
   }
-  if (needs_rebuild()) rebuild();
-  compute_forces();
-  half_kick();
+  // 3: neighbours.
+  if (needs_rebuild()) rebuild(), size_partials();
+  // 4: interactions, then the sum on each particle fused with the second half kick (5).
+  interaction_region();
+  finish_interactions();
+  parallel_region(settings_.n_threads, [&] {
+    for_blocks(particles_.size(), [&](std::size_t blk, std::size_t begin, std::size_t end) {
+      gather_block(begin, end);
+      part_.kick[blk] = kick_block(begin, end);
+    });
+  });
+  if (settings_.local_damping > 0)
+    for (std::size_t b = 0; b < n_blocks(particles_.size()); ++b)
+      accumulated_.dissipated_damping += part_.kick[b];
   sensor_pass(true);
   time_ += dt_;
   ++step_;
@@ -159,69 +178,73 @@ void Simulation::run(std::int64_t n_steps) {
     step();
 }
 
-void Simulation::half_kick() {
-  const double h = 0.5 * dt_;
-  const double alpha = settings_.local_damping;
-  const std::size_t n = particles_.size();
-  block_a_.resize(std::max(block_a_.size(), n_blocks(n)));
-  for_each_block(n, settings_.n_threads, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    double dissipated = 0.0;
-    for (std::size_t p = begin; p < end; ++p) {
-      const Grip* grip =
-          motion_.driver[p] >= 0 ? &grips_[static_cast<std::size_t>(motion_.driver[p])] : nullptr;
-      if (grip) {
-        motion_.velocity[p] = grip->velocity;
-        if (grip->holds_spin) {
-          motion_.angular_velocity[p] = grip->angular_velocity;
-          continue;
-        }
-      }
-      Vec3 f = grip ? Vec3(Vec3::Zero()) : Vec3(motion_.force[p]);
-      Vec3 t = motion_.torque[p];
-      Vec3& v = motion_.velocity[p];
-      Vec3& w = motion_.angular_velocity[p];
-      if (alpha > 0) {
-        for (int c = 0; c < 3; ++c) {
-          const double df = alpha * std::abs(f[c]), dt = alpha * std::abs(t[c]);
-          dissipated += (df * std::abs(v[c]) + dt * std::abs(w[c])) * h;
-          f[c] -= v[c] > 0 ? df : (v[c] < 0 ? -df : 0.0);
-          t[c] -= w[c] > 0 ? dt : (w[c] < 0 ? -dt : 0.0);
-        }
-      }
-      if (!grip) v += (h * motion_.inverse_mass[p]) * f;
-      w += (h * motion_.inverse_inertia[p]) * t;
-    }
-    block_a_[b] = dissipated;
-  });
-  if (alpha > 0)
-    for (std::size_t b = 0; b < n_blocks(n); ++b)
-      accumulated_.dissipated_damping += block_a_[b];
+void Simulation::size_partials() {
+  // Grown only when the stores grow (at a rebuild), so the step loop does not allocate.
+  const auto grow = [](auto& v, std::size_t n) {
+    if (v.size() < n) v.resize(n);
+  };
+  const std::size_t np = n_blocks(particles_.size()), nb = n_blocks(bonds_.size());
+  grow(part_.kick, np), grow(part_.drift_max, np), grow(part_.first_bad, np);
+  grow(part_.bond_released, nb), grow(part_.bond_damped, nb), grow(part_.n_broken, nb);
+  grow(part_.contact, n_blocks(contacts_.i.capacity()));
+  grow(part_.tool, n_blocks(tool_contacts_.particle.capacity()));
 }
 
-void Simulation::drift() {
-  const std::size_t n = particles_.size();
-  const std::size_t nb = n_blocks(n);
-  block_b_.resize(std::max(block_b_.size(), nb));
-  block_first_bad_.resize(std::max(block_first_bad_.size(), nb));
-  for_each_block(n, settings_.n_threads, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    double max_sq = 0.0;
-    std::int64_t bad = -1;
-    for (std::size_t p = begin; p < end; ++p) {
-      const Vec3 step = dt_ * motion_.velocity[p];
-      Vec3& x = particles_.position[p];
-      x += step;
-      const double limit = 0.5 * particles_.radius[p];
-      if (bad < 0 && !(x.allFinite() && step.squaredNorm() <= limit * limit))
-        bad = static_cast<std::int64_t>(p);
-      max_sq = std::max(max_sq, (x - motion_.position_at_build[p]).squaredNorm());
+double Simulation::kick_block(std::size_t begin, std::size_t end) {
+  const double h = 0.5 * dt_;
+  const double alpha = settings_.local_damping;
+  double dissipated = 0.0;
+  for (std::size_t p = begin; p < end; ++p) {
+    const Grip* grip =
+        motion_.driver[p] >= 0 ? &grips_[static_cast<std::size_t>(motion_.driver[p])] : nullptr;
+    if (grip) {
+      motion_.velocity[p] = grip->velocity;
+      if (grip->holds_spin) {
+        motion_.angular_velocity[p] = grip->angular_velocity;
+        continue;
+      }
     }
-    block_b_[b] = max_sq;
-    block_first_bad_[b] = bad;
-  });
+    Vec3 f = grip ? Vec3(Vec3::Zero()) : Vec3(motion_.force[p]);
+    Vec3 t = motion_.torque[p];
+    Vec3& v = motion_.velocity[p];
+    Vec3& w = motion_.angular_velocity[p];
+    if (alpha > 0) {
+      for (int c = 0; c < 3; ++c) {
+        const double df = alpha * std::abs(f[c]), dt = alpha * std::abs(t[c]);
+        dissipated += (df * std::abs(v[c]) + dt * std::abs(w[c])) * h;
+        f[c] -= v[c] > 0 ? df : (v[c] < 0 ? -df : 0.0);
+        t[c] -= w[c] > 0 ? dt : (w[c] < 0 ? -dt : 0.0);
+      }
+    }
+    if (!grip) v += (h * motion_.inverse_mass[p]) * f;
+    w += (h * motion_.inverse_inertia[p]) * t;
+  }
+  return dissipated;
+}
+
+void Simulation::drift_block(std::size_t blk, std::size_t begin, std::size_t end) {
+  double max_sq = 0.0;
+  std::int64_t bad = -1;
+  for (std::size_t p = begin; p < end; ++p) {
+    const Vec3 step = dt_ * motion_.velocity[p];
+    Vec3& x = particles_.position[p];
+    x += step;
+    const double limit = 0.5 * particles_.radius[p];
+    if (bad < 0 && !(x.allFinite() && step.squaredNorm() <= limit * limit))
+      bad = static_cast<std::int64_t>(p);
+    max_sq = std::max(max_sq, (x - motion_.position_at_build[p]).squaredNorm());
+  }
+  part_.drift_max[blk] = max_sq;
+  part_.first_bad[blk] = bad;
+}
+
+void Simulation::finish_drift() {
+  const std::size_t nb = n_blocks(particles_.size());
   max_drift_sq_ = 0.0;
   for (std::size_t b = 0; b < nb; ++b) {
-    if (block_first_bad_[b] >= 0) {
-      const auto p = static_cast<std::size_t>(block_first_bad_[b]);
+    if (settings_.local_damping > 0) accumulated_.dissipated_damping += part_.kick[b];
+    if (part_.first_bad[b] >= 0) {
+      const auto p = static_cast<std::size_t>(part_.first_bad[b]);
       const Vec3& x = particles_.position[p];
       const Vec3& v = motion_.velocity[p];
       throw base::NumericalError(fmt::format(
@@ -231,7 +254,7 @@ void Simulation::drift() {
           step_ + 1, time_ + dt_, p, x[0], x[1], x[2], v.norm(),
           v.norm() * dt_ / particles_.radius[p], dt_, limits_.bond_stable, limits_.rayleigh));
     }
-    max_drift_sq_ = std::max(max_drift_sq_, block_b_[b]);
+    max_drift_sq_ = std::max(max_drift_sq_, part_.drift_max[b]);
   }
 }
 
@@ -292,8 +315,10 @@ std::size_t Simulation::bytes() const {
          contacts_.bytes() + tool_contacts_.bytes() + spare_contacts_.bytes() +
          spare_tool_contacts_.bytes() + vec(reach_) + vec(new_i_) + vec(new_j_) +
          vec(bond_offset_) + vec(bond_entry_) + vec(contact_offset_) + vec(contact_entry_) +
-         vec(tool_offset_) + vec(tool_entry_) + vec(bond_first_) + vec(block_a_) + vec(block_b_) +
-         vec(block_first_bad_) + vec(broke_) + vec(breaks_);
+         vec(tool_offset_) + vec(tool_entry_) + vec(bond_first_) + vec(part_.kick) +
+         vec(part_.drift_max) + vec(part_.first_bad) + vec(part_.bond_released) +
+         vec(part_.bond_damped) + vec(part_.n_broken) + vec(part_.contact) + vec(part_.tool) +
+         vec(broke_) + vec(breaks_);
 }
 
 }  // namespace stalk::sim

@@ -110,16 +110,21 @@ class Simulation {
   void refresh();
 
  private:
-  void half_kick();
-  void drift();
+  // Per-block work of the step; each returns or writes only its block's partial results.
+  double kick_block(std::size_t begin, std::size_t end);
+  void drift_block(std::size_t block, std::size_t begin, std::size_t end);
+  void bond_block(std::size_t block, std::size_t begin, std::size_t end);
+  void contact_block(std::size_t block, std::size_t begin, std::size_t end);
+  void tool_contact_block(std::size_t block, std::size_t begin, std::size_t end);
+  void gather_block(std::size_t begin, std::size_t end);
+  void size_partials();
+  void finish_drift();
+  void finish_interactions();
   bool needs_rebuild() const;
   void rebuild();
   void build_bond_adjacency();
+  void interaction_region();
   void compute_forces();
-  void bond_pass();
-  void contact_pass();
-  void tool_contact_pass();
-  void gather_pass();
   void sensor_pass(bool accumulate_work);
 
   store::ParticleStore particles_;
@@ -158,9 +163,11 @@ class Simulation {
   std::vector<double> tool_extent_;
   std::vector<Vec3> tool_old_force_, tool_old_torque_;
 
-  // Per-block partial sums (fixed blocks, so reductions do not depend on the thread count).
-  std::vector<double> block_a_, block_b_;
-  std::vector<std::int64_t> block_first_bad_;
+  // Per-block partial results (fixed blocks, so reductions do not depend on the thread count).
+  struct Partials {
+    std::vector<double> kick, drift_max, bond_released, bond_damped, contact, tool;
+    std::vector<std::int64_t> first_bad, n_broken;
+  } part_;
   std::vector<std::uint8_t> broke_;
   double max_drift_sq_ = 0.0;
 
