@@ -171,7 +171,9 @@ void Simulation::contact_block(std::size_t blk, std::size_t begin, std::size_t e
       const auto& pair = materials_.pair(particles_.material[i], particles_.material[j]);
       const double mi = motion_.driver[i] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[i];
       const double mj = motion_.driver[j] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[j];
-      contact::ContactKinematics kin{contact::effective(ri, rj), contact::effective(mi, mj),
+      // Two driven particles have no finite reduced mass: no dashpot acts between them.
+      const double m_star = contact::effective(mi, mj);
+      contact::ContactKinematics kin{contact::effective(ri, rj), std::isinf(m_star) ? 0.0 : m_star,
                                      overlap, n, v};
       contact::ContactState state{contacts_.tangential_spring[k]};
       const contact::ContactForces f = contact::hertz_mindlin(pair, kin, increment_dt_, state);

@@ -15,11 +15,11 @@ namespace {
 
 using Table = std::map<std::string, std::vector<double>>;
 
-Table run_scene(const std::string& scene, const std::string& name) {
+Table run_scene(const std::string& scene, const std::string& name, const std::string& args = "") {
   const auto out = fresh_folder(name);
   const std::string cmd = std::string(STALK_BINARY) + " run " +
                           (kSourceDir / "tests" / "scenes" / scene).string() + " --out " +
-                          out.string() + " > " + (out / "log.txt").string() + " 2>&1";
+                          out.string() + " " + args + " > " + (out / "log.txt").string() + " 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::ifstream in(out / "series.csv");
   std::string line;
@@ -72,6 +72,31 @@ TEST_CASE("The bonded-pair scene breaks at the tensile strength", "[scene]") {
   const double area = 3.14159265358979 * 0.5e-3 * 0.5e-3;
   STALK_CHECK_REL(-t.at("grip.pulled.reaction.x")[before], 1e12 * area * stretch, 1e-6);
   CHECK(t.at("grip.pulled.reaction.x").back() == 0.0);
+}
+
+TEST_CASE("The blade scene presses the built-in specimen against its plate", "[scene]") {
+  const Table t = run_scene("blade_on_stalk.yaml", "blade");
+  const auto& blade = t.at("tool.blade.force.y");
+  const auto& plate = t.at("tool.plate.force.y");
+  // The blade touches after 0.02 mm of travel and is pushed back up (+y on the blade); the
+  // plate is pushed down; the tools did work on the specimen.
+  CHECK(t.at("tool.blade.contacts").back() > 0);
+  CHECK(blade.back() > 0);
+  CHECK(plate.back() < 0);
+  CHECK(t.at("energy.tool_work").back() > 0);
+  STALK_CHECK_REL(t.at("tool.blade.position.y").back(), 5.02e-3 - 1.0 * t.at("time").back(), 1e-9);
+  // The energy balance closes up to the integration error of velocity Verlet, which this
+  // violent contact (1 m/s) makes visible at the default step: it must shrink with the step.
+  const auto balance_error = [](const Table& r) {
+    return std::abs(r.at("energy.balance").back() - r.at("energy.balance").front()) /
+           r.at("energy.tool_work").back();
+  };
+  const Table fine = run_scene("blade_on_stalk.yaml", "blade-fine", "--set bond_fraction=0.125");
+  const double coarse_error = balance_error(t), fine_error = balance_error(fine);
+  INFO("balance error per tool work: " << coarse_error << " at the default step, " << fine_error
+                                       << " at a quarter of it");
+  CHECK(coarse_error < 0.1);
+  CHECK(fine_error < coarse_error / 4);
 }
 
 }  // namespace

@@ -112,3 +112,36 @@ TEST_CASE("One bond breaks at the shear strength, in shear mode", "[verification
 
 }  // namespace
 }  // namespace stalk::test
+
+namespace stalk::test {
+namespace {
+
+TEST_CASE("Bonded spheres pressed together also feel Hertz, unless switched off",
+          "[verification][bond]") {
+  double force[2];
+  for (int on = 0; on < 2; ++on) {
+    SystemBuilder b;
+    b.add({0, 0, 0}, kR);
+    b.add({2 * kR, 0, 0}, kR);
+    b.bond(0, 1, kBondR, kSn, kSt);
+    sim::Settings s;
+    s.time_step = 1e-7;
+    s.bonded_pairs_contact = on == 1;
+    auto sim = make_simulation(b, two_materials(), s);
+    sim.add_grip("fixed", {0}, Vec3::Zero());
+    sim.add_grip("pushed", {1}, {-1e-3, 0, 0});
+    sim.run(2000);
+    const double overlap = 2 * kR - sim.particles().position[1].x();
+    const double bond_part = kSn * bond::parameters_of(sim.bonds(), 0).area() * overlap;
+    force[on] = sim.grips()[1].reaction.x() - bond_part;  // what the bond does not explain
+    if (on) {
+      const auto& pair = sim.materials().pair(0, 0);
+      const double hertz = contact::hertz_normal_force(pair.youngs_modulus, kR / 2, overlap);
+      STALK_CHECK_REL(force[on], hertz, 1e-6);
+    }
+  }
+  CHECK(std::abs(force[0]) < 1e-6 * std::abs(force[1]));
+}
+
+}  // namespace
+}  // namespace stalk::test

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "sim_support.h"
+#include "tool/shape.h"
 
 namespace stalk::test {
 namespace {
@@ -64,6 +65,38 @@ TEST_CASE("One and two threads pull the default specimen apart identically",
   const bool identical = same_bits(one.particles().position, two.particles().position) &&
                          same_bits(one.motion().velocity, two.motion().velocity);
   record_verification("9 threads", "tension to failure, 1 vs 2 threads",
+                      "bitwise equality of all columns", 0.0, identical ? 0.0 : 1.0);
+}
+
+void press(sim::Simulation& s) {
+  // The paper's shear insert (edge across the stalk: thickness along z after the turn)
+  // descending at mid-length, the stalk lying on a fixed plane below.
+  tool::Tool blade("blade", tool::make_wedge(15e-3, 30.0 * 3.14159265358979 / 180, 40e-3, 12e-3),
+                   3, {0, 5.05e-3, 40e-3},
+                   Eigen::Quaterniond(Eigen::AngleAxisd(1.5707963267948966, Vec3::UnitY())));
+  blade.motion().velocity = {0, -2.0, 0};
+  tool::Tool floor("floor", tool::make_plane(), 3, {0, -5.0e-3, 0},
+                   Eigen::Quaterniond(Eigen::AngleAxisd(-1.5707963267948966, Vec3::UnitX())));
+  s.add_tool(std::move(blade));
+  s.add_tool(std::move(floor));
+  s.run(2500);
+}
+
+TEST_CASE("One and two threads press the default specimen with the blade identically",
+          "[verification][threads]") {
+  auto one = default_specimen(1);
+  auto two = default_specimen(2);
+  press(one), press(two);
+  REQUIRE(one.tools()[0].sensor().n_contacts > 0);
+  REQUIRE(one.n_broken_bonds() > 0);
+  CHECK(one.tools()[0].sensor().force == two.tools()[0].sensor().force);
+  CHECK(one.tools()[1].sensor().torque == two.tools()[1].sensor().torque);
+  CHECK(same_bits(one.contacts().tangential_spring, two.contacts().tangential_spring));
+  CHECK(same_bits(one.tool_contacts().tangential_spring, two.tool_contacts().tangential_spring));
+  const bool identical = same_bits(one.particles().position, two.particles().position) &&
+                         same_bits(one.motion().angular_velocity, two.motion().angular_velocity);
+  CHECK(identical);
+  record_verification("9 threads", "blade pressing to failure, 1 vs 2 threads",
                       "bitwise equality of all columns", 0.0, identical ? 0.0 : 1.0);
 }
 
