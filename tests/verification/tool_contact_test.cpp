@@ -188,5 +188,21 @@ TEST_CASE("A sphere on a triangle-mesh plane behaves as on the analytic plane",
       rel(on_mesh.motion().angular_velocity[0].y(), on_plane.motion().angular_velocity[0].y()));
 }
 
+TEST_CASE("A tool's sensor reads the force and torque of a resting sphere", "[verification][mesh]") {
+  // A sphere resting under gravity on a plane, 3 mm off the plane's origin along x: the plane
+  // carries its weight, and the torque about the origin is the weight times the offset.
+  const double g = 9.81, offset = 3e-3, m = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
+  const double e_star = effective_modulus(kG, kNu, 7.9e10, 0.3);
+  const double rest = std::pow(3 * m * g / (4 * e_star * std::sqrt(kR)), 2.0 / 3.0);
+  auto sim = sphere_on_floor(0, 0, 0.5, 0.3, 0.0, 2e-7, tool::make_plane(), {offset, 0, 0},
+                             {0, 0, -g}, kR - rest);
+  sim.run(50000);
+  const tool::ToolSensor& s = sim.tools()[0].sensor();
+  STALK_CHECK_REL(s.force.z(), -m * g, 1e-6);
+  STALK_CHECK_REL(s.torque.y(), m * g * offset, 1e-6);
+  CHECK(std::abs(s.torque.x()) < 1e-12 * m * g * offset);
+  CHECK(s.n_contacts == 1);
+}
+
 }  // namespace
 }  // namespace stalk::test
