@@ -24,7 +24,7 @@ struct BenchScene {
 };
 
 const BenchScene& scene() {
-  static const BenchScene s = [] {
+  static const BenchScene kScene = [] {
     BenchScene out;
     const char* env = std::getenv("STALK_BENCH_SCENE");
     std::ifstream in(env ? env : STALK_SOURCE_DIR "/out/default/scene.json");
@@ -33,7 +33,7 @@ const BenchScene& scene() {
     out.ok = true;
     return out;
   }();
-  return s;
+  return kScene;
 }
 
 base::Vec3 vec(const nlohmann::json& a) {

@@ -24,8 +24,8 @@ int component_of(const std::string& c) {
   return -2;
 }
 
-const char* kEnergyTerms[] = {"kinetic",   "bond_strain", "contact_strain", "potential",
-                              "tool_work", "grip_work",   "dissipated",     "balance"};
+constexpr const char* kEnergyTerms[] = {"kinetic",   "bond_strain", "contact_strain", "potential",
+                                        "tool_work", "grip_work",   "dissipated",     "balance"};
 
 }  // namespace
 

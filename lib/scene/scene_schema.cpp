@@ -159,8 +159,8 @@ struct SceneSchemas {
 };
 
 const SceneSchemas& schemas() {
-  static const SceneSchemas s;
-  return s;
+  static const SceneSchemas kSchemas;
+  return kSchemas;
 }
 
 }  // namespace

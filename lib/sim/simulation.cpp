@@ -25,7 +25,7 @@ Simulation::Simulation(store::ParticleStore particles, store::BondStore bonds,
     : particles_(std::move(particles)),
       bonds_(std::move(bonds)),
       materials_(std::move(materials)),
-      settings_(settings) {
+      settings_(std::move(settings)) {
   const std::size_t n = particles_.size();
   if (n > std::numeric_limits<std::uint32_t>::max() / 2)
     throw std::invalid_argument("too many particles for 32-bit ids");
