@@ -2,6 +2,7 @@
 // responds as an axial spring Sn·A, a shear spring St·A, a twisting spring St·J and a bending
 // spring Sn·I, and breaks at σc in tension and at τc in shear, in the right mode.
 #include <cmath>
+#include <numbers>
 
 #include "bond/parallel_bond.h"
 #include "sim_support.h"
@@ -141,6 +142,47 @@ TEST_CASE("Bonded spheres pressed together also feel Hertz, unless switched off"
     }
   }
   CHECK(std::abs(force[0]) < 1e-6 * std::abs(force[1]));
+}
+
+}  // namespace
+}  // namespace stalk::test
+
+namespace stalk::test {
+namespace {
+
+TEST_CASE("Bond damping decays an axial oscillation at the set fraction of critical",
+          "[verification][bond]") {
+  // One sphere held, the other free on an axial bond: a mass on a spring k = Sn·A with the
+  // dashpot 2ζ√(m k) (the held sphere is infinitely heavy, so m* = m). The logarithmic
+  // decrement per period is 2πζ/√(1 − ζ²).
+  const double zeta = 0.05;
+  SystemBuilder b;
+  b.add({0, 0, 0}, kR);
+  b.add({2 * kR, 0, 0}, kR);
+  b.bond(0, 1, kBondR, kSn, kSt);
+  sim::Settings s;
+  s.bond_damping = zeta;
+  s.bonded_pairs_contact = false;
+  auto probe = make_simulation(b, two_materials());
+  s.time_step = 0.01 * probe.limits().bond_stable;
+  auto sim = make_simulation(b, two_materials(), s);
+  sim.add_grip("held", {0}, Vec3::Zero());
+  sim.motion().velocity[1] = {1e-3, 0, 0};
+  sim.refresh();
+  // Successive maxima of the stretch.
+  std::vector<double> peaks;
+  double before = 0, now = 0;
+  while (peaks.size() < 6 && sim.step_count() < 10000000) {
+    sim.step();
+    const double next = sim.particles().position[1].x() - 2 * kR;
+    if (now > before && now >= next && now > 0) peaks.push_back(now);
+    before = now, now = next;
+  }
+  REQUIRE(peaks.size() == 6);
+  const double decrement = std::log(peaks[0] / peaks[5]) / 5;
+  const double expected = 2 * std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta);
+  record_verification("5 bond", "damping: logarithmic decrement, ζ = 0.05", "2πζ/√(1 − ζ²)", 0.01,
+                      (decrement - expected) / expected);
 }
 
 }  // namespace
