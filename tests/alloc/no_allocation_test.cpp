@@ -12,13 +12,29 @@
 #include "specimen/specimen.h"
 #include "tool/shape.h"
 
+// Counted through the global operator new; under AddressSanitizer, which owns operator new,
+// through its allocation hooks (which also see malloc: stricter still).
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> n_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
+void count() {
   if (counting.load(std::memory_order_relaxed)) n_allocations.fetch_add(1);
+}
+}  // namespace
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*,
+                                                                  std::size_t),
+                                                         void (*)(const volatile void*));
+namespace {
+void on_malloc(const volatile void*, std::size_t) {
+  count();
+}
+void on_free(const volatile void*) {}
+[[maybe_unused]] const int hooks = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}  // namespace
+#else
+void* operator new(std::size_t n) {
+  count();
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
@@ -37,6 +53,7 @@ void operator delete(void* p, std::size_t) noexcept {
 void operator delete[](void* p, std::size_t) noexcept {
   std::free(p);
 }
+#endif
 
 int main() {
   using namespace stalk;
