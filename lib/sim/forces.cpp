@@ -78,198 +78,189 @@ void Simulation::bond_block(std::size_t blk, std::size_t begin, std::size_t end)
     }
     return m;
   };
-  {
-    double released = 0.0, damped = 0.0;
-    std::int64_t n_broken = 0;
-    for (std::size_t k = begin; k < end; ++k) {
-      if (bonds_.status[k] != store::BondStatus::intact) continue;
-      const bond::BodyMotion bi = body(bonds_.i[k]), bj = body(bonds_.j[k]);
-      const bond::BondKinematics kin =
-          bond::bond_kinematics(bi, bj, bond_state_.previous_normal[k], increment_dt_, zeta > 0);
-      const bond::BondParameters par = bond::parameters_of(bonds_, k, zeta);
-      const bond::BondState old{bond_state_.normal_force[k], bond_state_.shear_force[k],
-                                bond_state_.twisting_moment[k], bond_state_.bending_moment[k]};
-      const bond::BondUpdate up = bond::update_parallel_bond(par, old, kin);
-      bond_state_.tensile_index[k] = up.failure.tensile_index;
-      bond_state_.shear_index[k] = up.failure.shear_index;
-      if (up.failure.mode != bond::FailureMode::none) {
-        bonds_.status[k] = store::BondStatus::broken;
-        bond_state_.break_time[k] = t_end;
-        bond_state_.break_mode[k] = static_cast<std::uint8_t>(up.failure.mode);
-        const double kn = par.normal_stiffness * par.area(), ks = par.shear_stiffness * par.area();
-        released += 0.5 * (up.state.normal_force * up.state.normal_force / kn +
-                           up.state.shear_force.squaredNorm() / ks +
-                           up.state.twisting_moment * up.state.twisting_moment /
-                               (par.shear_stiffness * par.polar_moment()) +
-                           up.state.bending_moment.squaredNorm() /
-                               (par.normal_stiffness * par.bending_moment_of_area()));
-        bond_state_.force_i[k].setZero(), bond_state_.torque_i[k].setZero();
-        bond_state_.torque_j[k].setZero();
-        broke_[k] = 1;
-        ++n_broken;
-        continue;
-      }
-      bond_state_.normal_force[k] = up.state.normal_force;
-      bond_state_.shear_force[k] = up.state.shear_force;
-      bond_state_.twisting_moment[k] = up.state.twisting_moment;
-      bond_state_.bending_moment[k] = up.state.bending_moment;
-      bond_state_.previous_normal[k] = kin.normal;
-      bond_state_.force_i[k] = up.loads.force_i;
-      bond_state_.torque_i[k] = up.loads.torque_i;
-      bond_state_.torque_j[k] = up.loads.torque_j;
-      if (zeta > 0) {
-        bond::BondParameters elastic = par;
-        elastic.damping_ratio = 0.0;
-        const bond::BondLoads e = bond::bond_loads(elastic, up.state, kin);
-        const double power = (up.loads.force_i - e.force_i).dot(bi.velocity) +
-                             (up.loads.torque_i - e.torque_i).dot(bi.angular_velocity) +
-                             (up.loads.force_j - e.force_j).dot(bj.velocity) +
-                             (up.loads.torque_j - e.torque_j).dot(bj.angular_velocity);
-        damped -= power * dt_;
-      }
+  double released = 0.0, damped = 0.0;
+  std::int64_t n_broken = 0;
+  for (std::size_t k = begin; k < end; ++k) {
+    if (bonds_.status[k] != store::BondStatus::intact) continue;
+    const bond::BodyMotion bi = body(bonds_.i[k]), bj = body(bonds_.j[k]);
+    const bond::BondKinematics kin =
+        bond::bond_kinematics(bi, bj, bond_state_.previous_normal[k], increment_dt_, zeta > 0);
+    const bond::BondParameters par = bond::parameters_of(bonds_, k, zeta);
+    const bond::BondState old{bond_state_.normal_force[k], bond_state_.shear_force[k],
+                              bond_state_.twisting_moment[k], bond_state_.bending_moment[k]};
+    const bond::BondUpdate up = bond::update_parallel_bond(par, old, kin);
+    bond_state_.tensile_index[k] = up.failure.tensile_index;
+    bond_state_.shear_index[k] = up.failure.shear_index;
+    if (up.failure.mode != bond::FailureMode::none) {
+      bonds_.status[k] = store::BondStatus::broken;
+      bond_state_.break_time[k] = t_end;
+      bond_state_.break_mode[k] = static_cast<std::uint8_t>(up.failure.mode);
+      const double kn = par.normal_stiffness * par.area(), ks = par.shear_stiffness * par.area();
+      released += 0.5 * (up.state.normal_force * up.state.normal_force / kn +
+                         up.state.shear_force.squaredNorm() / ks +
+                         up.state.twisting_moment * up.state.twisting_moment /
+                             (par.shear_stiffness * par.polar_moment()) +
+                         up.state.bending_moment.squaredNorm() /
+                             (par.normal_stiffness * par.bending_moment_of_area()));
+      bond_state_.force_i[k].setZero(), bond_state_.torque_i[k].setZero();
+      bond_state_.torque_j[k].setZero();
+      broke_[k] = 1;
+      ++n_broken;
+      continue;
     }
-    part_.bond_released[blk] = released;
-    part_.bond_damped[blk] = damped;
-    part_.n_broken[blk] = n_broken;
+    bond_state_.normal_force[k] = up.state.normal_force;
+    bond_state_.shear_force[k] = up.state.shear_force;
+    bond_state_.twisting_moment[k] = up.state.twisting_moment;
+    bond_state_.bending_moment[k] = up.state.bending_moment;
+    bond_state_.previous_normal[k] = kin.normal;
+    bond_state_.force_i[k] = up.loads.force_i;
+    bond_state_.torque_i[k] = up.loads.torque_i;
+    bond_state_.torque_j[k] = up.loads.torque_j;
+    if (zeta > 0) {
+      bond::BondParameters elastic = par;
+      elastic.damping_ratio = 0.0;
+      const bond::BondLoads e = bond::bond_loads(elastic, up.state, kin);
+      const double power = (up.loads.force_i - e.force_i).dot(bi.velocity) +
+                           (up.loads.torque_i - e.torque_i).dot(bi.angular_velocity) +
+                           (up.loads.force_j - e.force_j).dot(bj.velocity) +
+                           (up.loads.torque_j - e.torque_j).dot(bj.angular_velocity);
+      damped -= power * dt_;
+    }
   }
+  part_.bond_released[blk] = released;
+  part_.bond_damped[blk] = damped;
+  part_.n_broken[blk] = n_broken;
 }
 
 void Simulation::contact_block(std::size_t blk, std::size_t begin, std::size_t end) {
   const bool bonded_contact = settings_.bonded_pairs_contact;
-  {
-    double dissipated = 0.0;
-    for (std::size_t k = begin; k < end; ++k) {
-      const std::uint32_t i = contacts_.i[k], j = contacts_.j[k];
-      const Vec3 d = particles_.position[i] - particles_.position[j];
-      const double ri = particles_.radius[i], rj = particles_.radius[j];
-      const double d2 = d.squaredNorm();
-      const std::int32_t bond = contacts_.bond[k];
-      const bool is_off =
-          !bonded_contact && bond >= 0 &&
-          bonds_.status[static_cast<std::size_t>(bond)] == store::BondStatus::intact;
-      if (is_off || !(d2 < (ri + rj) * (ri + rj)) || !(d2 > 0)) {
-        // Apart (most rows): nothing to compute; a contact that just ended is cleared, and
-        // what it held is released.
-        if (contacts_.overlap[k] > 0 || contacts_.energy[k] != 0) {
-          dissipated += contacts_.energy[k];
-          contacts_.tangential_spring[k].setZero(), contacts_.normal_force[k] = 0.0;
-          contacts_.force[k].setZero(), contacts_.torque_i[k].setZero();
-          contacts_.torque_j[k].setZero(), contacts_.energy[k] = 0.0;
-        }
-        contacts_.overlap[k] = 0.0;
-        continue;
+  double dissipated = 0.0;
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::uint32_t i = contacts_.i[k], j = contacts_.j[k];
+    const Vec3 d = particles_.position[i] - particles_.position[j];
+    const double ri = particles_.radius[i], rj = particles_.radius[j];
+    const double d2 = d.squaredNorm();
+    const std::int32_t bond = contacts_.bond[k];
+    const bool is_off = !bonded_contact && bond >= 0 &&
+                        bonds_.status[static_cast<std::size_t>(bond)] == store::BondStatus::intact;
+    if (is_off || !(d2 < (ri + rj) * (ri + rj)) || !(d2 > 0)) {
+      // Apart (most rows): nothing to compute; a contact that just ended is cleared, and
+      // what it held is released.
+      if (contacts_.overlap[k] > 0 || contacts_.energy[k] != 0) {
+        dissipated += contacts_.energy[k];
+        contacts_.tangential_spring[k].setZero(), contacts_.normal_force[k] = 0.0;
+        contacts_.force[k].setZero(), contacts_.torque_i[k].setZero();
+        contacts_.torque_j[k].setZero(), contacts_.energy[k] = 0.0;
       }
-      const double distance = std::sqrt(d2);
-      const double overlap = ri + rj - distance;
-      const Vec3 old_force = contacts_.force[k];
-      const double old_energy = contacts_.energy[k];
-      const Vec3 n = d / distance;
-      const Vec3 arm_i = -(ri - 0.5 * overlap) * n, arm_j = (rj - 0.5 * overlap) * n;
-      const Vec3& wi = motion_.angular_velocity[i];
-      const Vec3& wj = motion_.angular_velocity[j];
-      const Vec3 v = motion_.velocity[i] + wi.cross(arm_i) - motion_.velocity[j] - wj.cross(arm_j);
-      const auto& pair = materials_.pair(particles_.material[i], particles_.material[j]);
-      const double mi = motion_.driver[i] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[i];
-      const double mj = motion_.driver[j] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[j];
-      // Two driven particles have no finite reduced mass: no dashpot acts between them.
-      const double m_star = contact::effective(mi, mj);
-      contact::ContactKinematics kin{contact::effective(ri, rj), std::isinf(m_star) ? 0.0 : m_star,
-                                     overlap, n, v};
-      contact::ContactState state{contacts_.tangential_spring[k]};
-      const contact::ContactForces f = contact::hertz_mindlin(pair, kin, increment_dt_, state);
-      const Vec3 ti =
-          arm_i.cross(f.force) +
-          contact::rolling_torque(pair.rolling_friction, f.normal_force, arm_i.norm(), wi);
-      const Vec3 tj =
-          arm_j.cross(-f.force) +
-          contact::rolling_torque(pair.rolling_friction, f.normal_force, arm_j.norm(), wj);
-      const double energy = contact_energy(pair, kin.r_star, overlap, state.tangential_spring);
-      // Work of the relative motion on the contact (trapezoidal in the force), less what it
-      // stores; the rolling torques only dissipate.
-      dissipated += -0.5 * (old_force + f.force).dot(v) * dt_ - (energy - old_energy) -
-                    (ti - arm_i.cross(f.force)).dot(wi) * dt_ -
-                    (tj - arm_j.cross(-f.force)).dot(wj) * dt_;
-      contacts_.tangential_spring[k] = state.tangential_spring;
-      contacts_.overlap[k] = overlap, contacts_.normal_force[k] = f.normal_force;
-      contacts_.force[k] = f.force, contacts_.torque_i[k] = ti, contacts_.torque_j[k] = tj;
-      contacts_.energy[k] = energy;
+      contacts_.overlap[k] = 0.0;
+      continue;
     }
-    part_.contact[blk] = dissipated;
+    const double distance = std::sqrt(d2);
+    const double overlap = ri + rj - distance;
+    const Vec3 old_force = contacts_.force[k];
+    const double old_energy = contacts_.energy[k];
+    const Vec3 n = d / distance;
+    const Vec3 arm_i = -(ri - 0.5 * overlap) * n, arm_j = (rj - 0.5 * overlap) * n;
+    const Vec3& wi = motion_.angular_velocity[i];
+    const Vec3& wj = motion_.angular_velocity[j];
+    const Vec3 v = motion_.velocity[i] + wi.cross(arm_i) - motion_.velocity[j] - wj.cross(arm_j);
+    const auto& pair = materials_.pair(particles_.material[i], particles_.material[j]);
+    const double mi = motion_.driver[i] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[i];
+    const double mj = motion_.driver[j] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[j];
+    // Two driven particles have no finite reduced mass: no dashpot acts between them.
+    const double m_star = contact::effective(mi, mj);
+    contact::ContactKinematics kin{contact::effective(ri, rj), std::isinf(m_star) ? 0.0 : m_star,
+                                   overlap, n, v};
+    contact::ContactState state{contacts_.tangential_spring[k]};
+    const contact::ContactForces f = contact::hertz_mindlin(pair, kin, increment_dt_, state);
+    const Vec3 ti =
+        arm_i.cross(f.force) +
+        contact::rolling_torque(pair.rolling_friction, f.normal_force, arm_i.norm(), wi);
+    const Vec3 tj =
+        arm_j.cross(-f.force) +
+        contact::rolling_torque(pair.rolling_friction, f.normal_force, arm_j.norm(), wj);
+    const double energy = contact_energy(pair, kin.r_star, overlap, state.tangential_spring);
+    // Work of the relative motion on the contact (trapezoidal in the force), less what it
+    // stores; the rolling torques only dissipate.
+    dissipated += -0.5 * (old_force + f.force).dot(v) * dt_ - (energy - old_energy) -
+                  (ti - arm_i.cross(f.force)).dot(wi) * dt_ -
+                  (tj - arm_j.cross(-f.force)).dot(wj) * dt_;
+    contacts_.tangential_spring[k] = state.tangential_spring;
+    contacts_.overlap[k] = overlap, contacts_.normal_force[k] = f.normal_force;
+    contacts_.force[k] = f.force, contacts_.torque_i[k] = ti, contacts_.torque_j[k] = tj;
+    contacts_.energy[k] = energy;
   }
+  part_.contact[blk] = dissipated;
 }
 
 void Simulation::tool_contact_block(std::size_t blk, std::size_t begin, std::size_t end) {
-  {
-    double dissipated = 0.0;
-    for (std::size_t k = begin; k < end; ++k) {
-      const std::uint32_t p = tool_contacts_.particle[k];
-      const tool::Tool& tool = tools_[tool_contacts_.tool[k]];
-      const Vec3& x = particles_.position[p];
-      const double r = particles_.radius[p];
-      const tool::SurfacePoint s = tool.closest(x);
-      const double overlap = r - s.distance;
-      const Vec3 old_force = tool_contacts_.force[k];
-      const double old_energy = tool_contacts_.energy[k];
-      if (!(overlap > 0)) {
-        tool_contacts_.tangential_spring[k].setZero();
-        tool_contacts_.overlap[k] = overlap, tool_contacts_.normal_force[k] = 0.0;
-        tool_contacts_.force[k].setZero(), tool_contacts_.torque[k].setZero();
-        tool_contacts_.energy[k] = 0.0;
-        dissipated += old_energy;
-        continue;
-      }
-      const Vec3& n = s.normal;
-      const Vec3 arm = -(r - 0.5 * overlap) * n;
-      const Vec3 point = x + arm;
-      const Vec3& w = motion_.angular_velocity[p];
-      const Vec3 v = motion_.velocity[p] + w.cross(arm) - tool.velocity_at(point);
-      const auto& pair = materials_.pair(particles_.material[p], tool.material());
-      const double m = motion_.driver[p] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[p];
-      // A driven particle against a tool: both infinitely heavy, no dashpot can act.
-      contact::ContactKinematics kin{r, std::isinf(m) ? 0.0 : m, overlap, n, v};
-      contact::ContactState state{tool_contacts_.tangential_spring[k]};
-      const contact::ContactForces f = contact::hertz_mindlin(pair, kin, increment_dt_, state);
-      const Vec3 rolling =
-          contact::rolling_torque(pair.rolling_friction, f.normal_force, arm.norm(), w);
-      const double energy = contact_energy(pair, r, overlap, state.tangential_spring);
-      dissipated +=
-          -0.5 * (old_force + f.force).dot(v) * dt_ - (energy - old_energy) - rolling.dot(w) * dt_;
-      tool_contacts_.tangential_spring[k] = state.tangential_spring;
-      tool_contacts_.overlap[k] = overlap, tool_contacts_.normal_force[k] = f.normal_force;
-      tool_contacts_.force[k] = f.force, tool_contacts_.torque[k] = arm.cross(f.force) + rolling;
-      tool_contacts_.point[k] = point, tool_contacts_.energy[k] = energy;
+  double dissipated = 0.0;
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::uint32_t p = tool_contacts_.particle[k];
+    const tool::Tool& tool = tools_[tool_contacts_.tool[k]];
+    const Vec3& x = particles_.position[p];
+    const double r = particles_.radius[p];
+    const tool::SurfacePoint s = tool.closest(x);
+    const double overlap = r - s.distance;
+    const Vec3 old_force = tool_contacts_.force[k];
+    const double old_energy = tool_contacts_.energy[k];
+    if (!(overlap > 0)) {
+      tool_contacts_.tangential_spring[k].setZero();
+      tool_contacts_.overlap[k] = overlap, tool_contacts_.normal_force[k] = 0.0;
+      tool_contacts_.force[k].setZero(), tool_contacts_.torque[k].setZero();
+      tool_contacts_.energy[k] = 0.0;
+      dissipated += old_energy;
+      continue;
     }
-    part_.tool[blk] = dissipated;
+    const Vec3& n = s.normal;
+    const Vec3 arm = -(r - 0.5 * overlap) * n;
+    const Vec3 point = x + arm;
+    const Vec3& w = motion_.angular_velocity[p];
+    const Vec3 v = motion_.velocity[p] + w.cross(arm) - tool.velocity_at(point);
+    const auto& pair = materials_.pair(particles_.material[p], tool.material());
+    const double m = motion_.driver[p] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[p];
+    // A driven particle against a tool: both infinitely heavy, no dashpot can act.
+    contact::ContactKinematics kin{r, std::isinf(m) ? 0.0 : m, overlap, n, v};
+    contact::ContactState state{tool_contacts_.tangential_spring[k]};
+    const contact::ContactForces f = contact::hertz_mindlin(pair, kin, increment_dt_, state);
+    const Vec3 rolling =
+        contact::rolling_torque(pair.rolling_friction, f.normal_force, arm.norm(), w);
+    const double energy = contact_energy(pair, r, overlap, state.tangential_spring);
+    dissipated +=
+        -0.5 * (old_force + f.force).dot(v) * dt_ - (energy - old_energy) - rolling.dot(w) * dt_;
+    tool_contacts_.tangential_spring[k] = state.tangential_spring;
+    tool_contacts_.overlap[k] = overlap, tool_contacts_.normal_force[k] = f.normal_force;
+    tool_contacts_.force[k] = f.force, tool_contacts_.torque[k] = arm.cross(f.force) + rolling;
+    tool_contacts_.point[k] = point, tool_contacts_.energy[k] = energy;
   }
+  part_.tool[blk] = dissipated;
 }
 
 void Simulation::gather_block(std::size_t begin, std::size_t end) {
-  {
-    for (std::size_t p = begin; p < end; ++p) {
-      const bool driven = motion_.driver[p] >= 0;
-      Vec3 f = driven ? Vec3(Vec3::Zero())
-                      : Vec3(particles_.mass[p] * settings_.gravity + motion_.external_force[p]);
-      Vec3 t = Vec3::Zero();
-      for (std::uint32_t e = bond_offset_[p]; e < bond_offset_[p + 1]; ++e) {
-        const std::uint32_t k = bond_entry_[e] >> 1;
-        if (bond_entry_[e] & 1U)
-          f -= bond_state_.force_i[k], t += bond_state_.torque_j[k];
-        else
-          f += bond_state_.force_i[k], t += bond_state_.torque_i[k];
-      }
-      for (std::uint32_t e = contact_offset_[p]; e < contact_offset_[p + 1]; ++e) {
-        const std::uint32_t k = contact_entry_[e] >> 1;
-        if (contact_entry_[e] & 1U)
-          f -= contacts_.force[k], t += contacts_.torque_j[k];
-        else
-          f += contacts_.force[k], t += contacts_.torque_i[k];
-      }
-      for (std::uint32_t e = tool_offset_[p]; e < tool_offset_[p + 1]; ++e) {
-        const std::uint32_t k = tool_entry_[e] >> 1;
-        f += tool_contacts_.force[k], t += tool_contacts_.torque[k];
-      }
-      motion_.force[p] = f, motion_.torque[p] = t;
+  for (std::size_t p = begin; p < end; ++p) {
+    const bool driven = motion_.driver[p] >= 0;
+    Vec3 f = driven ? Vec3(Vec3::Zero())
+                    : Vec3(particles_.mass[p] * settings_.gravity + motion_.external_force[p]);
+    Vec3 t = Vec3::Zero();
+    for (std::uint32_t e = bond_offset_[p]; e < bond_offset_[p + 1]; ++e) {
+      const std::uint32_t k = bond_entry_[e] >> 1;
+      if (bond_entry_[e] & 1U)
+        f -= bond_state_.force_i[k], t += bond_state_.torque_j[k];
+      else
+        f += bond_state_.force_i[k], t += bond_state_.torque_i[k];
     }
+    for (std::uint32_t e = contact_offset_[p]; e < contact_offset_[p + 1]; ++e) {
+      const std::uint32_t k = contact_entry_[e] >> 1;
+      if (contact_entry_[e] & 1U)
+        f -= contacts_.force[k], t += contacts_.torque_j[k];
+      else
+        f += contacts_.force[k], t += contacts_.torque_i[k];
+    }
+    for (std::uint32_t e = tool_offset_[p]; e < tool_offset_[p + 1]; ++e) {
+      const std::uint32_t k = tool_entry_[e] >> 1;
+      f += tool_contacts_.force[k], t += tool_contacts_.torque[k];
+    }
+    motion_.force[p] = f, motion_.torque[p] = t;
   }
 }
 
