@@ -188,7 +188,8 @@ TEST_CASE("A sphere on a triangle-mesh plane behaves as on the analytic plane",
       rel(on_mesh.motion().angular_velocity[0].y(), on_plane.motion().angular_velocity[0].y()));
 }
 
-TEST_CASE("A tool's sensor reads the force and torque of a resting sphere", "[verification][mesh]") {
+TEST_CASE("A tool's sensor reads the force and torque of a resting sphere",
+          "[verification][mesh]") {
   // A sphere resting under gravity on a plane, 3 mm off the plane's origin along x: the plane
   // carries its weight, and the torque about the origin is the weight times the offset.
   const double g = 9.81, offset = 3e-3, m = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
@@ -202,6 +203,31 @@ TEST_CASE("A tool's sensor reads the force and torque of a resting sphere", "[ve
   STALK_CHECK_REL(s.torque.y(), m * g * offset, 1e-6);
   CHECK(std::abs(s.torque.x()) < 1e-12 * m * g * offset);
   CHECK(s.n_contacts == 1);
+}
+
+TEST_CASE("A turning paddle sweeps a sphere and its work balances the energy",
+          "[verification][tools]") {
+  // A box paddle turning about z through a resting sphere: the tool's pose follows ω t, the
+  // contact sees the paddle's surface velocity ω × r, and the work ω·T of the torque the
+  // sphere exerts is what the sphere gains and the contact dissipates.
+  SystemBuilder b;
+  b.add({10e-3, 1.501e-3, 0}, kR, kRho);  // 1 µm above the paddle's face
+  sim::Settings s;
+  s.time_step = 2e-7;
+  auto sim = make_simulation(b, two_materials(kG, kNu, 0.5, 0.3, 0.0, kRho), s);
+  tool::Tool paddle("paddle", tool::make_box({15e-3, 0.5e-3, 2e-3}), 1, Vec3::Zero());
+  paddle.motion().angular_velocity = {0, 0, 2.0};
+  sim.add_tool(std::move(paddle));
+  const double e0 = sim.energy().balance();
+  sim.run(20000);  // 4 ms: 0.008 rad, the paddle's face moves 80 µm at the sphere
+  const auto& t = sim.tools()[0];
+  const Eigen::AngleAxisd turned(t.rotation());
+  CHECK(std::abs(turned.angle() - 2.0 * sim.time()) < 1e-12);
+  CHECK(sim.motion().velocity[0].y() > 0.01);  // pushed along the paddle's motion
+  const sim::Energy e = sim.energy();
+  CHECK(e.tool_work > 0);
+  record_verification("7 conservation", "energy balance with a turning tool", "tool work ω·T", 1e-3,
+                      (e.balance() - e0) / e.tool_work);
 }
 
 }  // namespace
