@@ -1,6 +1,7 @@
 # Writes the verification table from the measured errors the suite recorded (RESULTS/*.tsv,
-# one per quantity) and checks that DOC equals it. With STALK_REGENERATE=1 in the environment
-# it rewrites DOC instead.
+# one per quantity) and checks DOC against it: the same quantities, references, tolerances and
+# results (the measured digits may differ in their last places between machines). With
+# STALK_REGENERATE=1 in the environment it rewrites DOC instead.
 file(GLOB rows "${RESULTS}/*.tsv")
 list(SORT rows)
 set(table "")
@@ -37,9 +38,24 @@ if("$ENV{STALK_REGENERATE}" STREQUAL "1")
   message(STATUS "rewrote ${DOC}")
   return()
 endif()
+# The committed table must list the same quantities, references, tolerances and results; the
+# measured digits may differ in their last places between machines (libm), so they are masked.
 file(READ "${DOC}" committed)
-if(NOT generated STREQUAL committed)
-  message(FATAL_ERROR "${DOC} differs from the measured table ${OUT}; after checking the "
-                      "change, regenerate with: STALK_REGENERATE=1 ctest -R verification")
+# Rows: | case | quantity | reference | tolerance | error | result |; the middle two cells may
+# hold escaped pipes, so they are matched together.
+set(row_regex "\\| ([^|\n]*) \\| ([^\n]*) \\| ([^|\n]*) \\| ([^|\n]*) \\| ([^|\n]*) \\|\n")
+string(REGEX REPLACE "${row_regex}" "| \\1 | \\2 | \\3 | (measured) | \\5 |\n" masked_generated
+       "${generated}")
+string(REGEX REPLACE "${row_regex}" "| \\1 | \\2 | \\3 | (measured) | \\5 |\n" masked_committed
+       "${committed}")
+if(NOT masked_generated STREQUAL masked_committed)
+  message(FATAL_ERROR "${DOC} differs from the measured table ${OUT} (a quantity, reference, "
+                      "tolerance or result changed); after checking the change, regenerate "
+                      "with: STALK_REGENERATE=1 ctest -R verification")
 endif()
-message(STATUS "${DOC} equals the measured table (${n_rows} quantities)")
+if(generated STREQUAL committed)
+  message(STATUS "${DOC} equals the measured table (${n_rows} quantities)")
+else()
+  message(STATUS "${DOC}: the same ${n_rows} quantities and results; some measured digits "
+                 "differ on this machine (${OUT})")
+endif()
