@@ -292,11 +292,13 @@ inline BondLoads bond_loads(const BondParameters& p, const BondState& s, const B
 }
 
 inline BondFailure bond_failure(const BondParameters& p, const BondState& s) {
+  // With A = πR², I = πR⁴/4, J = πR⁴/2: R/I = 4/(A R) and R/J = 2/(A R), so both stresses
+  // share the factor 1/A (two divisions instead of four).
+  const double inv_area = 1.0 / p.area(), inv_radius = 1.0 / p.radius;
   BondFailure f;
-  f.tensile_stress =
-      s.normal_force / p.area() + s.bending_moment.norm() * p.radius / p.bending_moment_of_area();
+  f.tensile_stress = (s.normal_force + 4.0 * s.bending_moment.norm() * inv_radius) * inv_area;
   f.shear_stress =
-      s.shear_force.norm() / p.area() + std::abs(s.twisting_moment) * p.radius / p.polar_moment();
+      (s.shear_force.norm() + 2.0 * std::abs(s.twisting_moment) * inv_radius) * inv_area;
   f.tensile_index = f.tensile_stress / p.critical_normal_stress;
   f.shear_index = f.shear_stress / p.critical_shear_stress;
   if (f.tensile_index >= 1.0 && f.tensile_index >= f.shear_index)
