@@ -12,9 +12,19 @@ cmake -S "$root" -B "$build" -DSTALK_BUILD_BENCH=ON -DSTALK_BUILD_TESTS=OFF >/de
 cmake --build "$build" -j2 --target stalk stalk_bench >/dev/null
 out="$root/out/bench"
 "$build/apps/stalk" build --out "$out" >/dev/null
-yade_lines="$(bash "$root/bench/yade/run_yade.sh" "$out" | grep '^YADE_RESULT ')"
-STALK_BENCH_SCENE="$out/scene.json" "$build/bench/stalk_bench" --benchmark_filter=BendDefault \
-  --benchmark_format=json >"$out/stalk_bench.json"
+/usr/bin/python3 "$root/bench/yade/make_scene.py" "$out" --out "$out/scene.json" >/dev/null
+# This machine may be a burstable virtual machine whose speed drops under sustained load, so
+# each engine starts after a pause, and the order alternates with STALK_FIRST=yade.
+run_ours() {
+  sleep "${PAUSE:-20}"
+  STALK_BENCH_SCENE="$out/scene.json" "$build/bench/stalk_bench" --benchmark_filter=BendDefault \
+    --benchmark_format=json >"$out/stalk_bench.json"
+}
+run_yade() {
+  sleep "${PAUSE:-20}"
+  yade_lines="$(bash "$root/bench/yade/run_yade.sh" "$out" | grep '^YADE_RESULT ')"
+}
+if [[ "${STALK_FIRST:-stalk}" == yade ]]; then run_yade; run_ours; else run_ours; run_yade; fi
 /usr/bin/python3 - "$out/stalk_bench.json" <<PY
 import json, sys
 ours = {int(b["name"].split("/")[1]): b for b in json.load(open(sys.argv[1]))["benchmarks"]}
