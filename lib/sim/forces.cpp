@@ -27,14 +27,16 @@ double contact_energy(const contact::HertzMindlinPair& pair, double r_star, doub
 }  // namespace
 
 void Simulation::interaction_region() {
-  parallel_region(settings_.n_threads, [&] {
-    for_blocks(bonds_.size(),
-               [&](std::size_t b, std::size_t i, std::size_t e) { bond_block(b, i, e); });
-    for_blocks(contacts_.size(),
-               [&](std::size_t b, std::size_t i, std::size_t e) { contact_block(b, i, e); });
-    for_blocks(tool_contacts_.size(),
-               [&](std::size_t b, std::size_t i, std::size_t e) { tool_contact_block(b, i, e); });
-  });
+  parallel_region(settings_.n_threads, [&] { interaction_blocks(); });
+}
+
+void Simulation::interaction_blocks() {
+  for_blocks(bonds_.size(),
+             [&](std::size_t b, std::size_t i, std::size_t e) { bond_block(b, i, e); });
+  for_blocks(contacts_.size(),
+             [&](std::size_t b, std::size_t i, std::size_t e) { contact_block(b, i, e); });
+  for_blocks(tool_contacts_.size(),
+             [&](std::size_t b, std::size_t i, std::size_t e) { tool_contact_block(b, i, e); });
 }
 
 void Simulation::compute_forces() {

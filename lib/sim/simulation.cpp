@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -142,29 +143,43 @@ void Simulation::refresh() {
 
 void Simulation::step() {
   size_partials();
-  // 1–2: half kick and drift, fused per particle.
+  // One team for the whole step: the serial parts run on one thread between barriers, and an
+  // error there (a diverging run) is carried out of the region and rethrown.
+  std::exception_ptr failure;
   parallel_region(settings_.n_threads, [&] {
+    // 1–2: half kick and drift, fused per particle.
     for_blocks(particles_.size(), [&](std::size_t blk, std::size_t begin, std::size_t end) {
       part_.kick[blk] = kick_block(begin, end);
       drift_block(blk, begin, end);
     });
-  });
-  finish_drift();
-  for (std::size_t t = 0; t < tools_.size(); ++t) {
-    tools_[t].advance(dt_);
-    tool_angle_since_build_[t] += tools_[t].motion().angular_velocity.norm() * dt_;
-  }
-  // 3: neighbours.
-  if (needs_rebuild()) rebuild(), size_partials();
-  // 4: interactions, then the sum on each particle fused with the second half kick (5).
-  interaction_region();
-  finish_interactions();
-  parallel_region(settings_.n_threads, [&] {
+#pragma omp barrier
+#pragma omp single
+    {
+      try {
+        finish_drift();
+        for (std::size_t t = 0; t < tools_.size(); ++t) {
+          tools_[t].advance(dt_);
+          tool_angle_since_build_[t] += tools_[t].motion().angular_velocity.norm() * dt_;
+        }
+        // 3: neighbours.
+        if (needs_rebuild()) rebuild(), size_partials();
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    }  // the implicit barrier of single publishes `failure` to the team
+    if (failure) return;
+    // 4: interactions, ...
+    interaction_blocks();
+#pragma omp barrier
+#pragma omp single
+    finish_interactions();
+    // ... then the sum on each particle fused with the second half kick (5).
     for_blocks(particles_.size(), [&](std::size_t blk, std::size_t begin, std::size_t end) {
       gather_block(begin, end);
       part_.kick[blk] = kick_block(begin, end);
     });
   });
+  if (failure) std::rethrow_exception(failure);
   if (settings_.local_damping > 0)
     for (std::size_t b = 0; b < n_blocks(particles_.size()); ++b)
       accumulated_.dissipated_damping += part_.kick[b];
