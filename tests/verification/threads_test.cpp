@@ -71,8 +71,8 @@ TEST_CASE("One and two threads pull the default specimen apart identically",
 void press(sim::Simulation& s) {
   // The paper's shear insert (edge across the stalk: thickness along z after the turn)
   // descending at mid-length, the stalk lying on a fixed plane below.
-  tool::Tool blade("blade", tool::make_wedge(15e-3, 30.0 * 3.14159265358979 / 180, 40e-3, 12e-3),
-                   3, {0, 5.05e-3, 40e-3},
+  tool::Tool blade("blade", tool::make_wedge(15e-3, 30.0 * 3.14159265358979 / 180, 40e-3, 12e-3), 3,
+                   {0, 5.05e-3, 40e-3},
                    Eigen::Quaterniond(Eigen::AngleAxisd(1.5707963267948966, Vec3::UnitY())));
   blade.motion().velocity = {0, -2.0, 0};
   tool::Tool floor("floor", tool::make_plane(), 3, {0, -5.0e-3, 0},
