@@ -173,6 +173,8 @@ ContactForces hertz_mindlin(const HertzMindlinPair& pair, const ContactKinematic
     out.is_sliding = true;
   }
   out.tangential_force = ft;
+  out.elastic_normal_force = elastic;
+  out.tangential_stiffness = st;
   out.force = out.normal_force * n + ft;
   return out;
 }

@@ -97,6 +97,8 @@ struct ContactForces {
   Vec3 force = Vec3::Zero();             ///< on body i (−force on j): fn n + ft (N)
   double normal_force = 0.0;             ///< fn ≥ 0, damped and clamped (N)
   Vec3 tangential_force = Vec3::Zero();  ///< ft (N)
+  double elastic_normal_force = 0.0;     ///< 4/3 E* √R* δ^(3/2), undamped (N)
+  double tangential_stiffness = 0.0;     ///< St = 8 G* √(R* δ) of this step (N/m)
   bool is_sliding = false;               ///< the Coulomb cap was reached this step
 };
 

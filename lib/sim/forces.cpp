@@ -15,13 +15,11 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-/// 8/15 E* √R* δ^(5/2) + ½ St |δt|²: the energy held by a Hertz–Mindlin contact.
-double contact_energy(const contact::HertzMindlinPair& pair, double r_star, double overlap,
-                      const Vec3& spring) {
-  const double st = contact::tangential_stiffness(pair.shear_modulus, r_star, overlap);
-  return (8.0 / 15.0) * pair.youngs_modulus * std::sqrt(r_star) * overlap * overlap *
-             std::sqrt(overlap) +
-         0.5 * st * spring.squaredNorm();
+/// 8/15 E* √R* δ^(5/2) + ½ St |δt|² = 2/5 Fn,elastic δ + ½ St |δt|²: the energy a
+/// Hertz–Mindlin contact holds, from the stiffness the kernel used this step.
+double contact_energy(const contact::ContactForces& f, double overlap, const Vec3& spring) {
+  return 0.4 * f.elastic_normal_force * overlap +
+         0.5 * f.tangential_stiffness * spring.squaredNorm();
 }
 
 }  // namespace
@@ -181,7 +179,7 @@ void Simulation::contact_block(std::size_t blk, std::size_t begin, std::size_t e
     const Vec3 tj =
         arm_j.cross(-f.force) +
         contact::rolling_torque(pair.rolling_friction, f.normal_force, arm_j.norm(), wj);
-    const double energy = contact_energy(pair, kin.r_star, overlap, state.tangential_spring);
+    const double energy = contact_energy(f, overlap, state.tangential_spring);
     // Work of the relative motion on the contact (trapezoidal in the force), less what it
     // stores; the rolling torques only dissipate.
     dissipated += -0.5 * (old_force + f.force).dot(v) * dt_ - (energy - old_energy) -
@@ -227,7 +225,7 @@ void Simulation::tool_contact_block(std::size_t blk, std::size_t begin, std::siz
     const contact::ContactForces f = contact::hertz_mindlin(pair, kin, increment_dt_, state);
     const Vec3 rolling =
         contact::rolling_torque(pair.rolling_friction, f.normal_force, arm.norm(), w);
-    const double energy = contact_energy(pair, r, overlap, state.tangential_spring);
+    const double energy = contact_energy(f, overlap, state.tangential_spring);
     dissipated +=
         -0.5 * (old_force + f.force).dot(v) * dt_ - (energy - old_energy) - rolling.dot(w) * dt_;
     tool_contacts_.tangential_spring[k] = state.tangential_spring;
