@@ -1,4 +1,5 @@
 // stalk run SCENE.yaml --out DIR: runs a generic scene and records its time series.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -28,8 +29,12 @@ std::string csv_header(const scene::Scene& s) {
 }
 
 void append_row(std::string& csv, const scene::Scene& s, const sim::Simulation& sim) {
+  const bool needs_energy = std::any_of(s.series.begin(), s.series.end(), [](const auto& p) {
+    return p.kind == scene::Probe::Kind::energy;
+  });
+  const sim::Energy energy = needs_energy ? sim.energy() : sim::Energy{};
   for (std::size_t k = 0; k < s.series.size(); ++k)
-    csv += fmt::format("{}{:.10g}", k ? "," : "", scene::sample(sim, s.series[k]));
+    csv += fmt::format("{}{:.10g}", k ? "," : "", scene::sample(sim, s.series[k], energy));
   csv += "\n";
 }
 

@@ -109,7 +109,7 @@ Probe parse_probe(const Scene& s, const std::string& name, const config::Reader&
       "energy.TERM, tool.NAME.FIELD, grip.NAME.FIELD or particle.INDEX.FIELD");
 }
 
-double sample(const sim::Simulation& sim, const Probe& p) {
+double sample(const sim::Simulation& sim, const Probe& p, const sim::Energy& e) {
   const auto pick = [&](const Vec3& v) { return v[p.component]; };
   switch (p.kind) {
     case Probe::Kind::time:
@@ -121,7 +121,6 @@ double sample(const sim::Simulation& sim, const Probe& p) {
     case Probe::Kind::touching:
       return static_cast<double>(sim.n_touching());
     case Probe::Kind::energy: {
-      const sim::Energy e = sim.energy();
       if (p.field == "kinetic") return e.kinetic;
       if (p.field == "bond_strain") return e.bond_strain;
       if (p.field == "contact_strain") return e.contact_strain;

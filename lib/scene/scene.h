@@ -99,7 +99,8 @@ sim::Simulation make_simulation(const Scene& scene);
 Probe parse_probe(const Scene& scene, const std::string& name, const config::Reader& record,
                   std::size_t item);
 
-/// The value of a probe now.
-double sample(const sim::Simulation& sim, const Probe& probe);
+/// The value of a probe now; `energy` is the simulation's energy account now (evaluated once
+/// per row by the caller, since it sums over every particle and bond).
+double sample(const sim::Simulation& sim, const Probe& probe, const sim::Energy& energy);
 
 }  // namespace stalk::scene
