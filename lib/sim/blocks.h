@@ -35,15 +35,4 @@ void for_blocks(std::size_t n, F&& f) {
   }
 }
 
-/// f(block, begin, end) for every block of [0, n).
-template <class F>
-void for_each_block(std::size_t n, int n_threads, F&& f) {
-  const auto nb = static_cast<std::int64_t>(n_blocks(n));
-#pragma omp parallel for schedule(static) num_threads(n_threads) if (n_threads > 1 && nb > 1)
-  for (std::int64_t b = 0; b < nb; ++b) {
-    const auto begin = static_cast<std::size_t>(b) * kBlock;
-    f(static_cast<std::size_t>(b), begin, std::min(n, begin + kBlock));
-  }
-}
-
 }  // namespace stalk::sim

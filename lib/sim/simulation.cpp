@@ -324,16 +324,4 @@ std::size_t Simulation::n_touching() const {
   return count;
 }
 
-std::size_t Simulation::bytes() const {
-  const auto vec = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return particles_.bytes() + bonds_.bytes() + motion_.bytes() + bond_state_.bytes() +
-         contacts_.bytes() + tool_contacts_.bytes() + spare_contacts_.bytes() +
-         spare_tool_contacts_.bytes() + vec(reach_) + vec(new_i_) + vec(new_j_) +
-         vec(bond_offset_) + vec(bond_entry_) + vec(contact_offset_) + vec(contact_entry_) +
-         vec(tool_offset_) + vec(tool_entry_) + vec(bond_first_) + vec(part_.kick) +
-         vec(part_.drift_max) + vec(part_.first_bad) + vec(part_.bond_released) +
-         vec(part_.bond_damped) + vec(part_.n_broken) + vec(part_.contact) + vec(part_.tool) +
-         vec(broke_) + vec(breaks_);
-}
-
 }  // namespace stalk::sim

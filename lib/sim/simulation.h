@@ -102,8 +102,6 @@ class Simulation {
   std::size_t n_rebuilds() const { return verlet_.n_builds(); }
   /// Number of particle pairs and particle–tool pairs whose physical spheres overlap.
   std::size_t n_touching() const;
-  /// Bytes held by all columns and buffers.
-  std::size_t bytes() const;
 
   /// Forces from the current state without moving anything (called by the constructor and by
   /// add_tool / add_grip; call after editing positions or velocities between steps).

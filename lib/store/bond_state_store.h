@@ -48,16 +48,6 @@ struct BondStateStore {
     break_time.assign(n, std::numeric_limits<double>::quiet_NaN()), break_mode.assign(n, 0);
     tensile_index.assign(n, 0.0), shear_index.assign(n, 0.0);
   }
-
-  std::size_t bytes() const {
-    return (normal_force.capacity() + twisting_moment.capacity() + break_time.capacity() +
-            tensile_index.capacity() + shear_index.capacity()) *
-               sizeof(double) +
-           (shear_force.capacity() + bending_moment.capacity() + previous_normal.capacity() +
-            force_i.capacity() + torque_i.capacity() + torque_j.capacity()) *
-               sizeof(base::Vec3) +
-           break_mode.capacity();
-  }
 };
 
 }  // namespace stalk::store

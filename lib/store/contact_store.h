@@ -71,16 +71,6 @@ struct ContactStore {
     overlap.push_back(0.0), normal_force.push_back(0.0), force.push_back(zero);
     torque_i.push_back(zero), torque_j.push_back(zero), energy.push_back(0.0);
   }
-
-  std::size_t bytes() const {
-    return (i.capacity() + j.capacity()) * sizeof(std::uint32_t) +
-           bond.capacity() * sizeof(std::int32_t) +
-           (overlap.capacity() + normal_force.capacity()) * sizeof(double) +
-           (tangential_spring.capacity() + force.capacity() + torque_i.capacity() +
-            torque_j.capacity()) *
-               sizeof(base::Vec3) +
-           energy.capacity() * sizeof(double);
-  }
 };
 
 struct ToolContactStore {
@@ -117,15 +107,6 @@ struct ToolContactStore {
     tool.push_back(t), particle.push_back(p), tangential_spring.push_back(zero);
     overlap.push_back(0.0), normal_force.push_back(0.0), force.push_back(zero);
     torque.push_back(zero), point.push_back(zero), energy.push_back(0.0);
-  }
-
-  std::size_t bytes() const {
-    return tool.capacity() * sizeof(std::uint16_t) + particle.capacity() * sizeof(std::uint32_t) +
-           (overlap.capacity() + normal_force.capacity()) * sizeof(double) +
-           (tangential_spring.capacity() + force.capacity() + torque.capacity() +
-            point.capacity()) *
-               sizeof(base::Vec3) +
-           energy.capacity() * sizeof(double);
   }
 };
 

@@ -39,14 +39,6 @@ struct MotionStore {
     inverse_mass.assign(n, 0.0), inverse_inertia.assign(n, 0.0), driver.assign(n, -1);
     position_at_build.assign(n, base::Vec3::Zero()), external_force.assign(n, base::Vec3::Zero());
   }
-
-  std::size_t bytes() const {
-    return (velocity.capacity() + angular_velocity.capacity() + force.capacity() +
-            torque.capacity() + position_at_build.capacity() + external_force.capacity()) *
-               sizeof(base::Vec3) +
-           (inverse_mass.capacity() + inverse_inertia.capacity()) * sizeof(double) +
-           driver.capacity() * sizeof(std::int16_t);
-  }
 };
 
 }  // namespace stalk::store

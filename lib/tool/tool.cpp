@@ -6,9 +6,12 @@ namespace stalk::tool {
 
 Tool::Tool(std::string name, std::unique_ptr<Shape> shape, int material, const Vec3& position,
            const Eigen::Quaterniond& rotation)
-    : name_(std::move(name)), shape_(std::move(shape)), material_(material) {
-  place(position, rotation);
-}
+    : name_(std::move(name)),
+      shape_(std::move(shape)),
+      material_(material),
+      position_(position),
+      rotation_(rotation.normalized()),
+      matrix_(rotation_.toRotationMatrix()) {}
 
 SurfacePoint Tool::closest(const Vec3& x) const {
   SurfacePoint s = shape_->closest(matrix_.transpose() * (x - position_));
@@ -24,12 +27,6 @@ void Tool::advance(double dt) {
     rotation_.normalize();
     matrix_ = rotation_.toRotationMatrix();
   }
-}
-
-void Tool::place(const Vec3& position, const Eigen::Quaterniond& rotation) {
-  position_ = position;
-  rotation_ = rotation.normalized();
-  matrix_ = rotation_.toRotationMatrix();
 }
 
 }  // namespace stalk::tool

@@ -53,8 +53,6 @@ class Tool {
   }
   /// Moves the pose on by one step of the current motion.
   void advance(double dt);
-  /// Moves the pose to a given place (between steps only; resets nothing else).
-  void place(const Vec3& position, const Eigen::Quaterniond& rotation);
 
  private:
   std::string name_;
