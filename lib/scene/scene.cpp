@@ -210,23 +210,16 @@ Scene read_scene(const config::Document& doc, const material::Library& library) 
 
   // Pairs that can meet need interaction parameters; name the first that has none.
   const auto table = sim::make_material_table(s.materials, s.interactions, s.damping);
-  std::vector<int> used;
-  for (const auto m : s.particles.material)
-    if (std::find(used.begin(), used.end(), m) == used.end()) used.push_back(m);
-  for (const int a : used) {
-    for (const int b : used)
-      if (!table.has_pair(a, b))
-        r.fail("", fmt::format("no interaction parameters for {} – {} in interactions.yaml",
-                               s.materials[static_cast<std::size_t>(a)].name,
-                               s.materials[static_cast<std::size_t>(b)].name));
-    for (const auto& t : s.tools)
-      if (!table.has_pair(a, t.material))
-        r.fail("tools",
-               fmt::format("no interaction parameters for {} – {} (tool {}) in "
-                           "interactions.yaml",
-                           s.materials[static_cast<std::size_t>(a)].name,
-                           s.materials[static_cast<std::size_t>(t.material)].name, t.name));
-  }
+  const std::vector<int> used = sim::used_materials(s.particles.material);
+  const auto name = [&](int m) { return s.materials[static_cast<std::size_t>(m)].name; };
+  if (const auto m = table.missing_pair(used, used))
+    r.fail("", fmt::format("no interaction parameters for {} – {} in interactions.yaml",
+                           name(m->first), name(m->second)));
+  for (const auto& t : s.tools)
+    if (const auto m = table.missing_pair(used, {t.material}))
+      r.fail("tools", fmt::format("no interaction parameters for {} – {} (tool {}) in "
+                                  "interactions.yaml",
+                                  name(m->first), name(m->second), t.name));
   const auto limits = sim::time_step_limits(s.particles, s.bonds, table, st.density_scaling,
                                             st.rayleigh_fraction, st.bond_fraction);
   if (st.time_step > limits.bond_stable)

@@ -1,5 +1,6 @@
 #include "sim/material_table.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace stalk::sim {
@@ -15,6 +16,21 @@ void MaterialTable::require_pair(int a, int b) const {
     throw std::invalid_argument(
         "no interaction parameters for the pair " + materials[static_cast<std::size_t>(a)].name +
         " – " + materials[static_cast<std::size_t>(b)].name + " (add it to interactions.yaml)");
+}
+
+std::optional<std::pair<int, int>> MaterialTable::missing_pair(
+    const std::vector<int>& first, const std::vector<int>& second) const {
+  for (const int a : first)
+    for (const int b : second)
+      if (!has_pair(a, b)) return std::pair(a, b);
+  return std::nullopt;
+}
+
+std::vector<int> used_materials(const std::vector<std::uint16_t>& material) {
+  std::vector<int> used;
+  for (const auto m : material)
+    if (std::find(used.begin(), used.end(), m) == used.end()) used.push_back(m);
+  return used;
 }
 
 MaterialTable make_material_table(std::vector<material::Material> materials,

@@ -4,7 +4,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "contact/hertz_mindlin.h"
@@ -26,9 +28,15 @@ struct MaterialTable {
   }
   /// std::invalid_argument naming both materials when the pair had no parameters.
   void require_pair(int a, int b) const;
+  /// The first pair (a of `first`, b of `second`) without parameters, if any.
+  std::optional<std::pair<int, int>> missing_pair(const std::vector<int>& first,
+                                                  const std::vector<int>& second) const;
   /// Index of a material by name, or -1.
   int index(const std::string& name) const;
 };
+
+/// The distinct material indices of a material column, in order of first appearance.
+std::vector<int> used_materials(const std::vector<std::uint16_t>& material);
 
 /// Pairs from the interaction list (names in either order). Pairs the list lacks are left
 /// undefined; the simulation requires the pairs that can meet.

@@ -41,14 +41,9 @@ Simulation::Simulation(store::ParticleStore particles, store::BondStore bonds,
     if (particles_.material[p] >= materials_.size())
       throw std::invalid_argument(fmt::format("particle {} has material {} of {}", p,
                                               particles_.material[p], materials_.size()));
-  used_materials_.clear();
-  for (std::size_t p = 0; p < n; ++p)
-    if (std::find(used_materials_.begin(), used_materials_.end(), particles_.material[p]) ==
-        used_materials_.end())
-      used_materials_.push_back(particles_.material[p]);
-  for (const int a : used_materials_)
-    for (const int b : used_materials_)
-      materials_.require_pair(a, b);
+  used_materials_ = used_materials(particles_.material);
+  if (const auto m = materials_.missing_pair(used_materials_, used_materials_))
+    materials_.require_pair(m->first, m->second);
   if (!(settings_.density_scaling >= 1.0))
     throw std::invalid_argument("density scaling must be ≥ 1");
   if (!(settings_.local_damping >= 0.0 && settings_.local_damping < 1.0))
@@ -95,8 +90,8 @@ Simulation::Simulation(store::ParticleStore particles, store::BondStore bonds,
 int Simulation::add_tool(tool::Tool tool) {
   if (tool.material() < 0 || static_cast<std::size_t>(tool.material()) >= materials_.size())
     throw std::invalid_argument("tool " + tool.name() + " has no material of the table");
-  for (const int a : used_materials_)
-    materials_.require_pair(a, tool.material());
+  if (const auto m = materials_.missing_pair(used_materials_, {tool.material()}))
+    materials_.require_pair(m->first, m->second);
   if (tools_.size() >= std::numeric_limits<std::uint16_t>::max())
     throw std::invalid_argument("too many tools");
   tools_.push_back(std::move(tool));
