@@ -177,8 +177,10 @@ TEST_CASE("parallel bond is frame invariant", "[bond]") {
 
 TEST_CASE("a rigidly moving bonded pair keeps its bond loads, turned with it", "[bond]") {
   const auto p = paper_bond();
-  const double dt = 1e-5;
-  const int steps = 2000;
+  // 2000 steps turn 6e-4 rad each (the series branch of the spin rotation), 200 steps 6e-3 rad
+  // (its sine and cosine branch).
+  const int steps = GENERATE(2000, 200);
+  const double dt = 2e-2 / steps;
   // Spin with parts along and across kN, about an off-centre point, plus a drift: 1.2 rad.
   const Vec3 omega = Vec3(3, -1, 2).normalized() * (1.2 / (steps * dt));
   const Vec3 centre(2e-3, -1e-3, 0.5e-3), drift(0.05, 0.02, -0.03);
