@@ -13,6 +13,11 @@ double hollow_circle_second_moment(double d1, double wall) {
   return pi * (std::pow(d1, 4) - std::pow(d2, 4)) / 64.0;
 }
 
+double hollow_circle_area(double d1, double wall) {
+  const double d2 = std::max(0.0, d1 - 2.0 * wall);
+  return pi * (d1 * d1 - d2 * d2) / 4.0;
+}
+
 double hollow_ellipse_second_moment(double a, double b, double wall) {
   const double ai = std::max(0.0, a - wall), bi = std::max(0.0, b - wall);
   return pi * (a * b * b * b - ai * bi * bi * bi) / 4.0;
@@ -37,8 +42,7 @@ SectionProperties section_properties(const Specimen& s, int station) {
   p.wall = p.is_filled ? std::min(a, b) : 2.0 * s.spec.particle_radius * rings;
   p.wall = std::min(p.wall, std::min(a, b));
   if (s.spec.outline.shape == Shape::circle) {
-    const double d2 = p.outer_diameter_x - 2.0 * p.wall;
-    p.area_nominal = pi * (p.outer_diameter_x * p.outer_diameter_x - d2 * d2) / 4.0;
+    p.area_nominal = hollow_circle_area(p.outer_diameter_x, p.wall);
     p.second_moment_nominal = hollow_circle_second_moment(p.outer_diameter_x, p.wall);
   } else {
     p.area_nominal = pi * (a * b - (a - p.wall) * (b - p.wall));

@@ -30,6 +30,7 @@ struct SectionProperties {
 };
 
 double hollow_circle_second_moment(double outer_diameter, double wall);
+double hollow_circle_area(double outer_diameter, double wall);
 double hollow_ellipse_second_moment(double a, double b, double wall);
 
 SectionProperties section_properties(const Specimen& s, int station);
