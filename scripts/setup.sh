@@ -10,6 +10,7 @@ packages=(
   cmake g++ make pkg-config
   libeigen3-dev libvtk9-dev libcgal-dev libgmp-dev libmpfr-dev
   libyaml-cpp-dev catch2 libcli11-dev libfmt-dev nlohmann-json3-dev
+  gnuplot-nox
 )
 
 "$root/scripts/install-packages.sh" "${packages[@]}"
