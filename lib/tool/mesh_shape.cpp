@@ -170,6 +170,9 @@ class Mesh final : public Shape {
 
   Bounds bounds() const override { return {lower_, upper_}; }
   std::string_view kind() const override { return "mesh"; }
+  Triangulation surface(const DrawWindow& /*window*/) const override {
+    return {vertices_, triangles_};
+  }
 
  private:
   /// The starting guess of the cell holding p (p clamped into the mesh's box).

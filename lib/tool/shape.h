@@ -12,6 +12,13 @@
 //             triangles' winding gives the outside (counter-clockwise seen from outside).
 // Signed distance: > 0 outside the solid, < 0 inside (the depth below the nearest face).
 //
+// Triangulation for drawing (surface()), counter-clockwise seen from outside, in the shape's
+// frame: plane two triangles of a square in z = 0 (its window: see DrawWindow); box 12; prism,
+// wedge and cylinder the profile extruded, each side edge a quad of two triangles and each cap a
+// fan of n − 2 triangles from the profile's first vertex (4n − 4 triangles; a cylinder's profile
+// is a regular polygon of kCircleSegments vertices on the circle, 188 triangles); mesh its own
+// triangles (vertices merged, degenerate triangles dropped, as closest() sees them).
+//
 // Equations (p the query point, q its closest surface point, d the signed distance):
 //   outside: d = |p − q| > 0, n = (p − q)/d; at an edge or corner this is the direction from the
 //            edge or corner to p, not a face normal.
@@ -55,6 +62,9 @@
 //     a k-d tree whose search allocates, so it is switched off and the guess is taken from a
 //     fixed 8 × 8 × 8 grid of precomputed closest points over the mesh's box instead.
 //   - shapes are immutable after construction; closest() may be called from several threads.
+//   - surface() is for drawing (VTK frames), not for contact: the cylinder's side is a polygon of
+//     kCircleSegments edges (its vertices on the circle, its faces up to R(1 − cos(π/48)) ≈
+//     0.2 % of R inside it) and the plane is cut to a square.
 //   - cost of closest() (one core, -O3): plane 3 ns, box and cylinder 15-20 ns, prism and wedge
 //     60-65 ns (5 vertices); mesh 0.35 µs for a 12-triangle cube, about 1-2.5 µs for points
 //     within 5 % of the radius of a 1k-16k-triangle sphere, 13 µs at 260k: CGAL's traversal
@@ -88,6 +98,23 @@ struct Bounds {
   Vec3 upper = Vec3::Zero();
 };
 
+/// A triangle surface: vertices and index triples, counter-clockwise seen from outside.
+struct Triangulation {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<std::size_t, 3>> triangles;
+};
+
+/// The part of an unbounded surface to draw: for a plane, the square of half-width half_size
+/// centred at the projection of centre onto it; both in the shape's frame. Bounded shapes draw
+/// all of themselves and ignore it.
+struct DrawWindow {
+  Vec3 centre = Vec3::Zero();  ///< m
+  double half_size = 1.0;      ///< m
+};
+
+/// Edges of the polygon that stands for a cylinder's circle in surface().
+inline constexpr int kCircleSegments = 48;
+
 class Shape {
  public:
   virtual ~Shape() = default;
@@ -95,6 +122,8 @@ class Shape {
   virtual SurfacePoint closest(const Vec3& p) const = 0;
   virtual Bounds bounds() const = 0;
   virtual std::string_view kind() const = 0;
+  /// Triangles of the surface for drawing (not for contact; see the header comment).
+  virtual Triangulation surface(const DrawWindow& window) const = 0;
 };
 
 std::unique_ptr<Shape> make_plane();

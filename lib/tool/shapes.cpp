@@ -1,4 +1,5 @@
-// Analytic tool shapes: plane, box, cylinder, convex prism and wedge (equations in shape.h).
+// Analytic tool shapes: plane, box, cylinder, convex prism and wedge (equations and the
+// triangulations for drawing in shape.h).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -39,11 +40,39 @@ SurfacePoint extrude(double d2, const Vec2& n2, double z, double h) {
   return {d2, side};
 }
 
+/// A convex, counter-clockwise profile extruded over |z| ≤ h: a quad of two triangles per edge
+/// (bottom edge, then up: its normal is the edge's outward normal), the caps as fans from the
+/// first vertex, turned so that the bottom one faces −z.
+Triangulation extrude_surface(const std::vector<Vec2>& profile, double h) {
+  const std::size_t n = profile.size();
+  Triangulation t;
+  t.vertices.reserve(2 * n);
+  for (const double z : {-h, h})
+    for (const auto& v : profile)
+      t.vertices.emplace_back(v.x(), v.y(), z);
+  t.triangles.reserve(4 * n - 4);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t next = (k + 1) % n;
+    t.triangles.push_back({k, next, n + next});
+    t.triangles.push_back({k, n + next, n + k});
+  }
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    t.triangles.push_back({0, k + 1, k});
+    t.triangles.push_back({n, n + k, n + k + 1});
+  }
+  return t;
+}
+
 class Plane final : public Shape {
  public:
   SurfacePoint closest(const Vec3& p) const override { return {p.z(), Vec3::UnitZ()}; }
   Bounds bounds() const override { return {Vec3::Constant(-kInf), Vec3(kInf, kInf, 0.0)}; }
   std::string_view kind() const override { return "plane"; }
+  Triangulation surface(const DrawWindow& window) const override {
+    const double x = window.centre.x(), y = window.centre.y(), a = window.half_size;
+    return {{{x - a, y - a, 0.0}, {x + a, y - a, 0.0}, {x + a, y + a, 0.0}, {x - a, y + a, 0.0}},
+            {{{0, 1, 2}}, {{0, 2, 3}}}};
+  }
 };
 
 class Box final : public Shape {
@@ -67,6 +96,10 @@ class Box final : public Shape {
   }
   Bounds bounds() const override { return {-half_, half_}; }
   std::string_view kind() const override { return "box"; }
+  Triangulation surface(const DrawWindow& /*window*/) const override {
+    const double x = half_.x(), y = half_.y();
+    return extrude_surface({{-x, -y}, {x, -y}, {x, y}, {-x, y}}, half_.z());
+  }
 
  private:
   Vec3 half_;
@@ -89,6 +122,15 @@ class Cylinder final : public Shape {
     return {-half, half};
   }
   std::string_view kind() const override { return "cylinder"; }
+  Triangulation surface(const DrawWindow& /*window*/) const override {
+    std::vector<Vec2> circle;
+    circle.reserve(kCircleSegments);
+    for (int k = 0; k < kCircleSegments; ++k) {
+      const double angle = 2 * std::numbers::pi * k / kCircleSegments;
+      circle.emplace_back(radius_ * std::cos(angle), radius_ * std::sin(angle));
+    }
+    return extrude_surface(circle, half_length_);
+  }
 
  private:
   double radius_, half_length_;
@@ -145,6 +187,9 @@ class Prism final : public Shape {
             Vec3(upper_.x(), upper_.y(), half_length_)};
   }
   std::string_view kind() const override { return kind_; }
+  Triangulation surface(const DrawWindow& /*window*/) const override {
+    return extrude_surface(profile_, half_length_);
+  }
 
  private:
   std::vector<Vec2> profile_;

@@ -75,25 +75,10 @@ std::unique_ptr<tool::Shape> l_block() {
   return tool::make_mesh(std::move(v), std::move(t));
 }
 
-/// A convex profile (counter-clockwise) extruded over |z| ≤ h as a closed triangle mesh: two
-/// triangles per wall, fans for the caps.
-std::unique_ptr<tool::Shape> prism_mesh(const std::vector<tool::Vec2>& profile, double h) {
-  const std::size_t n = profile.size();
-  std::vector<Vec3> v;
-  for (const double z : {-h, h})
-    for (const auto& p : profile)
-      v.emplace_back(p.x(), p.y(), z);
-  Triangles t;
-  for (std::size_t a = 0; a < n; ++a) {
-    const std::size_t b = (a + 1) % n;
-    t.push_back({a, b, b + n});
-    t.push_back({a, b + n, a + n});
-  }
-  for (std::size_t k = 1; k + 1 < n; ++k) {
-    t.push_back({0, k + 1, k});
-    t.push_back({n, n + k, n + k + 1});
-  }
-  return tool::make_mesh(std::move(v), std::move(t));
+/// A shape's own triangulation (tool::Shape::surface) as a mesh.
+std::unique_ptr<tool::Shape> mesh_of(const tool::Shape& shape) {
+  auto t = shape.surface({});
+  return tool::make_mesh(std::move(t.vertices), std::move(t.triangles));
 }
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
@@ -203,9 +188,11 @@ TEST_CASE("mesh: the wedge read from tests/data equals the analytic wedge", "[to
 TEST_CASE("mesh: a sharp wedge built in code equals the analytic wedge", "[tool][mesh]") {
   // θ = 30°: the faces at the tip meet at 150° between normals, where the nearer triangle's own
   // normal would give the wrong sign just outside the other face.
-  const double theta = std::numbers::pi / 6, half = 0.5, bevel = half / std::tan(theta / 2);
+  // The mesh is the wedge's own triangulation: its walls as quads, its caps as fans.
+  const double theta = std::numbers::pi / 6;
   const auto wedge = tool::make_wedge(1, theta, 4, 1);
-  const auto mesh = prism_mesh({{0, 0}, {half, bevel}, {half, 4}, {-half, 4}, {-half, bevel}}, 1);
+  const auto mesh = mesh_of(*wedge);
+  REQUIRE(mesh->surface({}).triangles.size() == 16);
   check_same(*mesh, *wedge, test::random_points(4000, {-1, -1, -1.5}, {1, 5, 1.5}, 19), 1e-12);
   // All around the tip's edge and its end corner, close in.
   std::vector<Vec3> points;
