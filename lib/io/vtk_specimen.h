@@ -11,22 +11,10 @@
 #pragma once
 
 #include <filesystem>
-#include <string>
-#include <vector>
 
 #include "specimen/specimen.h"
 
 namespace stalk::io {
-
-struct PvdEntry {
-  double time = 0.0;
-  int part = 0;
-  std::string file;  ///< relative to the .pvd
-  std::string name;
-};
-
-/// Text of a ParaView collection (.pvd) file.
-std::string pvd_text(const std::vector<PvdEntry>& entries);
 
 /// Writes particles.vtp, bonds.vtp and specimen.pvd into `folder` (which must exist).
 void write_specimen_vtk(const specimen::Specimen& s, const std::filesystem::path& folder);

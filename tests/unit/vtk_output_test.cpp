@@ -9,27 +9,14 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
-#include <vtkXMLDataElement.h>
 #include <vtkXMLGenericDataObjectReader.h>
-#include <vtkXMLPolyDataReader.h>
-#include <vtkXMLUtilities.h>
 
 #include "io/vtk_specimen.h"
-#include "support.h"
+#include "vtk_checks.h"
 
 using namespace stalk;
 
-namespace {
-
-vtkSmartPointer<vtkPolyData> read_poly(const std::filesystem::path& file) {
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  REQUIRE(reader->GetErrorCode() == 0);
-  return vtkSmartPointer<vtkPolyData>(reader->GetOutput());
-}
-
-}  // namespace
+using test::read_poly;
 
 TEST_CASE("specimen VTK files read back with the expected counts and arrays", "[io][vtk]") {
   const auto s = test::build_document(test::specimen_document("tomato_shear_80mm.yaml"));
@@ -108,30 +95,23 @@ TEST_CASE("specimen VTK files read back with the expected counts and arrays", "[
 
   // The .pvd collection: parsed by VTK's XML parser, each data set read by VTK's generic
   // XML reader, as ParaView does.
-  vtkSmartPointer<vtkXMLDataElement> root;
-  root.TakeReference(vtkXMLUtilities::ReadElementFromFile((dir / "specimen.pvd").c_str()));
-  REQUIRE(root != nullptr);
-  CHECK(std::string(root->GetAttribute("type")) == "Collection");
-  vtkXMLDataElement* list = root->FindNestedElementWithName("Collection");
-  REQUIRE(list != nullptr);
-  REQUIRE(list->GetNumberOfNestedElements() == 2);
+  const auto sets = test::read_pvd(dir / "specimen.pvd");
+  REQUIRE(sets.size() == 2);
   const vtkIdType expected_points[] = {static_cast<vtkIdType>(s.particles.size()),
                                        static_cast<vtkIdType>(s.particles.size())};
   const vtkIdType expected_lines[] = {0, static_cast<vtkIdType>(s.bonds.size())};
   for (int k = 0; k < 2; ++k) {
-    vtkXMLDataElement* entry = list->GetNestedElement(k);
-    CHECK(std::string(entry->GetName()) == "DataSet");
-    CHECK(std::stoi(entry->GetAttribute("part")) == k);
+    CHECK(sets[k].part == k);
     vtkNew<vtkXMLGenericDataObjectReader> reader;
-    reader->SetFileName((dir / entry->GetAttribute("file")).c_str());
+    reader->SetFileName((dir / sets[k].file).c_str());
     reader->Update();
     auto* poly = vtkPolyData::SafeDownCast(reader->GetOutput());
     REQUIRE(poly != nullptr);
     CHECK(poly->GetNumberOfPoints() == expected_points[k]);
     CHECK(poly->GetNumberOfLines() == expected_lines[k]);
   }
-  // Atomic writes leave no temporary files behind.
+  // Atomic writes leave no temporary files (target name + ".tmp" + process id) behind.
   for (const auto& e : std::filesystem::directory_iterator(dir))
-    CHECK(e.path().extension() != ".tmp");
+    CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
   CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) == 3);
 }
