@@ -4,6 +4,7 @@
 
 #include "apps/commands.h"
 #include "config/schema.h"
+#include "loadcase/load_case.h"
 #include "material/material.h"
 #include "scene/scene.h"
 #include "specimen/specimen_spec.h"
@@ -45,13 +46,17 @@ void run_explain(const ExplainOptions& o) {
               << config::markdown_reference(material::material_schema(), "Material files") << "\n"
               << config::markdown_reference(material::interactions_schema(), "Interaction file")
               << "\n"
-              << config::markdown_reference(scene::scene_schema(), "Scene files (stalk run)");
+              << config::markdown_reference(scene::scene_schema(), "Scene files (stalk run)")
+              << "\n"
+              << config::markdown_reference(loadcase::load_case_schema(),
+                                            "Load-case files (stalk shear|bend|tension|compress)");
     return;
   }
   if (o.key.empty()) {
     std::cout << "specimen keys: " << specimen::specimen_schema().key_list()
               << "\nmaterial keys: " << material::material_schema().key_list()
               << "\nscene keys: " << scene::scene_schema().key_list()
+              << "\nload-case keys: " << loadcase::load_case_schema().key_list()
               << "\nrun `stalk explain KEY` (e.g. outline.diameter) or `stalk explain "
                  "--markdown`\n";
     return;
@@ -59,9 +64,10 @@ void run_explain(const ExplainOptions& o) {
   const config::Key* k = find_key(specimen::specimen_schema(), o.key);
   if (k == nullptr) k = find_key(material::material_schema(), o.key);
   if (k == nullptr) k = find_key(scene::scene_schema(), o.key);
+  if (k == nullptr) k = find_key(loadcase::load_case_schema(), o.key);
   if (k == nullptr)
     throw base::InputError({"command line"}, o.key,
-                           "no such key in the specimen, material or scene schema");
+                           "no such key in the specimen, material, scene or load-case schema");
   std::cout << o.key << ": " << k->description << "\n  expected: " << k->expected() << "\n";
   if (k->default_text) std::cout << "  default: " << *k->default_text << "\n";
   if (k->is_required) std::cout << "  required\n";

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   apps::add_explain_command(app);
   apps::add_list_command(app);
   apps::add_run_command(app);
+  apps::add_test_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

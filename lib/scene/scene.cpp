@@ -10,12 +10,11 @@
 
 #include "base/embedded.h"
 #include "config/reader.h"
+#include "scene/settings_schema.h"
 #include "sim/time_step.h"
 
 namespace stalk::scene {
-namespace {
 
-/// Index of a material of the scene, loading it on first use.
 int material_index(Scene& s, const material::Library& library, const config::Document& doc,
                    const config::Reader& r, const std::string& key) {
   const std::string name = r.text(key);
@@ -43,6 +42,8 @@ config::Document load_specimen(const config::Reader& r, const config::Document& 
   r.fail("specimen", "expected a specimen file (none at " + file.string() +
                          ") or a built-in specimen (" + names + "), found '" + name + "'");
 }
+
+namespace {
 
 void read_particles(Scene& s, const config::Reader& root, const config::Document& doc,
                     const material::Library& library) {
@@ -171,6 +172,35 @@ void read_grips(Scene& s, const config::Reader& root) {
 
 }  // namespace
 
+void check_scene(Scene& s, const config::Reader& r, std::string_view tools_key) {
+  const auto& st = s.settings;
+
+  // Pairs that can meet need interaction parameters; name the first that has none.
+  const auto table = sim::make_material_table(s.materials, s.interactions, s.damping);
+  const std::vector<int> used = sim::used_materials(s.particles.material);
+  const auto name = [&](int m) { return s.materials[static_cast<std::size_t>(m)].name; };
+  if (const auto m = table.missing_pair(used, used))
+    r.fail("", fmt::format("no interaction parameters for {} – {} in interactions.yaml",
+                           name(m->first), name(m->second)));
+  for (const auto& t : s.tools)
+    if (const auto m = table.missing_pair(used, {t.material}))
+      r.fail(tools_key, fmt::format("no interaction parameters for {} – {} (tool {}) in "
+                                    "interactions.yaml",
+                                    name(m->first), name(m->second), t.name));
+  const auto limits = sim::time_step_limits(s.particles, s.bonds, table, st.density_scaling,
+                                            st.rayleigh_fraction, st.bond_fraction);
+  if (st.time_step > limits.bond_stable)
+    r.fail("time_step",
+           fmt::format("expected at most the bonds' stability limit {:.4g} s (particle {}), "
+                       "found {:.4g} s",
+                       limits.bond_stable, limits.bond_critical, st.time_step));
+  if (st.time_step > limits.rayleigh)
+    s.warnings.push_back(fmt::format(
+        "{}: warning: time_step {:.4g} s is above the Rayleigh step {:.4g} s; contacts may be "
+        "inaccurate",
+        r.location_of("time_step").str(), st.time_step, limits.rayleigh));
+}
+
 Scene read_scene(const config::Document& doc, const material::Library& library) {
   const config::Reader r(doc, scene_schema());
   Scene s;
@@ -178,19 +208,8 @@ Scene read_scene(const config::Document& doc, const material::Library& library) 
   s.description = r.maybe_text("description").value_or("");
   s.origin = doc.name();
   s.duration = r.number("duration");
-  auto& st = s.settings;
-  st.time_step = r.maybe_number("time_step").value_or(0.0);
-  st.rayleigh_fraction = r.number("rayleigh_fraction");
-  st.bond_fraction = r.number("bond_fraction");
-  st.gravity = r.vector("gravity");
-  st.local_damping = r.number("local_damping");
-  st.density_scaling = r.number("density_scaling");
-  st.bond_damping = r.number("bond_damping");
-  st.bonded_pairs_contact = r.boolean("bonded_pairs_contact");
-  st.skin = r.maybe_number("skin").value_or(0.0);
-  st.n_threads = static_cast<int>(r.integer("threads"));
-  s.damping = r.text("contact_damping") == "edem" ? contact::DampingForm::edem
-                                                  : contact::DampingForm::exact_restitution;
+  s.settings = read_settings(r);
+  s.damping = read_damping_form(r);
   if (r.has("specimen")) {
     specimen::Specimen sp = specimen::build(specimen::read_spec(load_specimen(r, doc), library));
     s.warnings.insert(s.warnings.end(), sp.spec.warnings.begin(), sp.spec.warnings.end());
@@ -207,31 +226,7 @@ Scene read_scene(const config::Document& doc, const material::Library& library) 
   read_tools(s, r, doc, library);
   read_grips(s, r);
   s.interactions = library.interactions(doc.folder());
-
-  // Pairs that can meet need interaction parameters; name the first that has none.
-  const auto table = sim::make_material_table(s.materials, s.interactions, s.damping);
-  const std::vector<int> used = sim::used_materials(s.particles.material);
-  const auto name = [&](int m) { return s.materials[static_cast<std::size_t>(m)].name; };
-  if (const auto m = table.missing_pair(used, used))
-    r.fail("", fmt::format("no interaction parameters for {} – {} in interactions.yaml",
-                           name(m->first), name(m->second)));
-  for (const auto& t : s.tools)
-    if (const auto m = table.missing_pair(used, {t.material}))
-      r.fail("tools", fmt::format("no interaction parameters for {} – {} (tool {}) in "
-                                  "interactions.yaml",
-                                  name(m->first), name(m->second), t.name));
-  const auto limits = sim::time_step_limits(s.particles, s.bonds, table, st.density_scaling,
-                                            st.rayleigh_fraction, st.bond_fraction);
-  if (st.time_step > limits.bond_stable)
-    r.fail("time_step",
-           fmt::format("expected at most the bonds' stability limit {:.4g} s (particle {}), "
-                       "found {:.4g} s",
-                       limits.bond_stable, limits.bond_critical, st.time_step));
-  if (st.time_step > limits.rayleigh)
-    s.warnings.push_back(fmt::format(
-        "{}: warning: time_step {:.4g} s is above the Rayleigh step {:.4g} s; contacts may be "
-        "inaccurate",
-        r.location_of("time_step").str(), st.time_step, limits.rayleigh));
+  check_scene(s, r, "tools");
 
   const config::Reader record = r.map("record");
   s.record_interval = record.maybe_number("interval").value_or(s.duration / 1000.0);

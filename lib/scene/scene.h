@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "config/document.h"
@@ -91,6 +92,19 @@ const config::Schema& scene_schema();
 /// InputError here (unknown material, empty grip zone, step above the stability limit, a
 /// series that names no tool, ...).
 Scene read_scene(const config::Document& doc, const material::Library& library);
+
+/// Index in scene.materials of the material named by `key` of `r`, loaded on first use.
+int material_index(Scene& scene, const material::Library& library, const config::Document& doc,
+                   const config::Reader& r, const std::string& key);
+
+/// The specimen file named by key `specimen` of `r`: a file relative to `doc`'s folder, or a
+/// built-in specimen (InputError naming both otherwise).
+config::Document load_specimen(const config::Reader& r, const config::Document& doc);
+
+/// Checks a scene assembled in code or read: every material pair that can meet has
+/// interaction parameters, and the time step is below the bonds' stability limit (InputError at
+/// `time_step`, or at `tools_key` for a tool's material); warns above the Rayleigh step.
+void check_scene(Scene& scene, const config::Reader& r, std::string_view tools_key);
 
 /// The simulation a scene describes, ready to run.
 sim::Simulation make_simulation(const Scene& scene);

@@ -1,6 +1,7 @@
 // Declarations of every key of a scene file (`stalk run`). docs/scene-format.md is generated
 // from these (stalk explain --markdown) and a test keeps the two equal.
 #include "scene/scene.h"
+#include "scene/settings_schema.h"
 
 namespace stalk::scene {
 namespace {
@@ -101,48 +102,7 @@ struct SceneSchemas {
     root.text("name").required().doc("Name of the scene (the default output folder).");
     root.text("description").doc("One line on what the scene is.");
     root.number("duration", time).above(0).required().doc("Simulated time.");
-    root.number("time_step", time)
-        .above(0)
-        .doc(
-            "Fixed time step; an error above the bonds' stability limit. Default: automatic, the "
-            "smaller of rayleigh_fraction·T_R and bond_fraction·Δt_bond (DESIGN §7).");
-    root.number("rayleigh_fraction", none)
-        .above(0)
-        .at_most(1)
-        .fallback("0.2")
-        .doc("Automatic step: fraction of the Rayleigh step.");
-    root.number("bond_fraction", none)
-        .above(0)
-        .at_most(1)
-        .fallback("0.5")
-        .doc("Automatic step: fraction of the bond stability limit 2/√λmax.");
-    root.vector("gravity", acceleration).fallback("[0, 0, 0]").doc("Gravity.");
-    root.number("local_damping", none)
-        .at_least(0)
-        .below(1)
-        .fallback("0")
-        .doc("Cundall's local (non-viscous) damping α; 0 is off.");
-    root.number("density_scaling", none)
-        .at_least(1)
-        .fallback("1")
-        .doc("Factor on every particle's inertia (mass for gravity is unchanged).");
-    root.number("bond_damping", none)
-        .at_least(0)
-        .fallback("0")
-        .doc("Bond dashpots, as a fraction ζ of critical damping; 0 is off, as in EDEM.");
-    root.boolean("bonded_pairs_contact")
-        .fallback("true")
-        .doc("Bonded pairs also feel Hertz–Mindlin when their physical spheres overlap (EDEM).");
-    root.choice("contact_damping", {"edem", "exact_restitution"})
-        .fallback("edem")
-        .doc(
-            "Normal damping of Hertz–Mindlin: EDEM's form, or one that gives the input "
-            "restitution exactly for a Hertzian impact.");
-    root.number("skin", length)
-        .above(0)
-        .doc("Verlet skin of the neighbour list. Default: a quarter of the smallest radius.");
-    root.integer("threads").at_least(1).at_most(256).fallback("1").doc(
-        "OpenMP threads; the results are the same for any number.");
+    declare_settings(root, "[0, 0, 0]", "Gravity.", "1");
     root.text("specimen")
         .doc(
             "A specimen file (relative to this file's folder) or the name of a built-in one "

@@ -1,0 +1,65 @@
+// Runs a load case and writes its run folder (DESIGN §9):
+//   curve.csv     the force–displacement curve (curve.h), plus radial_strain for shear
+//   summary.json  inputs as resolved, derived results, status, step, steps, wall time,
+//                 particle-steps per second, the quasi-static ratio, tool and version
+//   curve.gp, curve.png, curve.svg   the plot and the gnuplot script that drew it
+//   particles.pvd, bonds.pvd, tools.pvd with frames/*.vtp, and breaks.vtp
+//
+// The loop: the moving tool (or grip) starts `gap` clear of the specimen; every row of tool
+// travel (curve_interval, a whole number of steps) the force along the loading direction is
+// read. The curve starts at the first row whose force reaches the preload (displacement zero
+// there). Frames come at the frame interval of displacement, and, with on_break, at the first
+// row after bonds have broken (at most one per tenth of the interval), up to the cap less one;
+// the last frame is always written when the run ends. The run ends at the displacement limit,
+// when the force falls below drop_to of a peak above drop_after, when the tool has travelled
+// the gap plus the limit without reaching the preload, on an interrupt (files complete, status
+// "interrupted"), or when the simulation diverges (files complete, status "diverged", and
+// the NumericalError is thrown again after writing).
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "loadcase/curve.h"
+#include "loadcase/load_case.h"
+
+namespace stalk::loadcase {
+
+struct Progress {
+  bool preloaded = false;
+  double travel = 0.0;        ///< m since the start
+  double displacement = 0.0;  ///< m since the preload
+  double limit = 0.0;         ///< m, the stop displacement
+  double force = 0.0, peak = 0.0;
+  std::size_t broken = 0;
+  double wall = 0.0;  ///< s so far
+};
+
+struct RunControl {
+  const std::atomic<bool>* interrupt = nullptr;   ///< set (e.g. by SIGINT) to stop cleanly
+  std::function<void(const Progress&)> progress;  ///< called after every row
+  bool frames = true;                             ///< VTK frames and breaks.vtp
+  bool plot = true;                               ///< curve.gp / .png / .svg
+};
+
+struct RunResult {
+  Curve curve;
+  std::string status;  ///< finished, interrupted, diverged
+  std::string reason;  ///< why it stopped
+  nlohmann::json summary;
+  std::vector<std::string> warnings;
+};
+
+/// Runs `lc` and writes its folder `out` (created; a frames/ folder of an earlier run there is
+/// replaced).
+RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
+                        const RunControl& control = {});
+
+/// The load on the moving body along the loading direction, positive in the loading sense.
+double loading_force(const sim::Simulation& sim, const Loading& loading, base::Vec3* components);
+
+}  // namespace stalk::loadcase

@@ -1,0 +1,102 @@
+#include "loadcase/registry.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "loadcase/fixtures.h"
+
+namespace stalk::loadcase {
+namespace {
+
+/// Nominal hollow-circle area π(d1² − (d1 − 2ω)²)/4 of the specimen (section_properties.h).
+double nominal_area(const Geometry& g) {
+  const double inner = g.outer_diameter - 2.0 * g.wall;
+  return 0.25 * std::numbers::pi * (g.outer_diameter * g.outer_diameter - inner * inner);
+}
+
+nlohmann::json derive_shear(const LoadCase& lc, const Curve&, const Derived& d) {
+  ShearSetup setup;
+  setup.stem_diameter = lc.geometry.outer_diameter;
+  setup.area = nominal_area(lc.geometry);
+  setup.n_planes = 1;  // the insert's edge cuts the stem in one plane
+  nlohmann::json j = to_json(d);
+  j["shear"] = to_json(shear_results(d, setup));
+  return j;
+}
+
+nlohmann::json derive_bend(const LoadCase& lc, const Curve&, const Derived& d) {
+  BendSetup setup;
+  setup.span = lc.fixture.span;
+  setup.outer_diameter = lc.geometry.outer_diameter;
+  setup.wall = std::min(lc.geometry.wall, 0.5 * lc.geometry.outer_diameter);
+  setup.poisson_ratio = lc.poisson_ratio;
+  nlohmann::json j = to_json(d);
+  j["bend"] = to_json(bend_results(d, setup));
+  return j;
+}
+
+nlohmann::json derive_axial(const LoadCase& lc, const Curve&, const Derived& d) {
+  AxialSetup setup;
+  setup.gauge_length = lc.kind->name == "tension"
+                           ? lc.geometry.length - 2.0 * lc.fixture.grip_length
+                           : lc.geometry.length;
+  setup.area = nominal_area(lc.geometry);
+  nlohmann::json j = to_json(d);
+  j[lc.kind->name] = to_json(axial_results(d, setup));
+  return j;
+}
+
+nlohmann::json derive_radial(const LoadCase& lc, const Curve& c, const Derived& d) {
+  if (lc.fixture.type == "platens") return derive_axial(lc, c, d);
+  nlohmann::json j = to_json(d);  // across the stem: force and stiffness only
+  j["compress"] = {{"diametral_strain_at_peak", d.peak_displacement / lc.geometry.outer_diameter}};
+  return j;
+}
+
+}  // namespace
+
+const std::vector<TestKind>& registry() {
+  static const std::vector<TestKind> kTests = {
+      {"shear",
+       "the paper's shear test: an insert with a 30° edge cuts the stem on a slotted support",
+       {"slotted", "anvil"},
+       "loadcases/shear.yaml",
+       25e-3 / 60.0,
+       "Gao et al. 2024: 25 mm/min",
+       place_shear,
+       derive_shear},
+      {"bend",
+       "three-point bending on two cylindrical supports with a central indenter",
+       {"three_point"},
+       "loadcases/bend.yaml",
+       1e-3 / 60.0,
+       "Gao et al. 2024: 1 mm/min",
+       place_bend,
+       derive_bend},
+      {"tension",
+       "both end zones gripped, one pulled along the stem",
+       {"grips"},
+       "loadcases/tension.yaml",
+       0.0,
+       "",
+       place_tension,
+       derive_axial},
+      {"compress",
+       "axial (between platens) or radial (between flat plates) compression",
+       {"platens", "plates"},
+       "loadcases/compress.yaml",
+       0.0,
+       "",
+       place_compress,
+       derive_radial},
+  };
+  return kTests;
+}
+
+const TestKind* find_test(const std::string& name) {
+  for (const auto& t : registry())
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+}  // namespace stalk::loadcase

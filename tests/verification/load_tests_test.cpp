@@ -1,0 +1,192 @@
+// The load tests end to end (docs/verification.md, cases 10–12): bending a slender bonded
+// beam against the beam value of its bonds, tension of a uniform tube against the strength of
+// the bonds that cross its failing section, and the agreement of curve.csv, the last bonds
+// frame and breaks.vtp on the number of broken bonds, read back through VTK's XML readers.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include "config/document.h"
+#include "loadcase/driver.h"
+#include "loadcase/registry.h"
+#include "sim_support.h"
+
+namespace stalk::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+loadcase::LoadCase read_case(const std::string& name) {
+  const fs::path file = fs::path(STALK_SOURCE_DIR) / "tests/loadcases" / name;
+  return loadcase::read_load_case(config::Document::load_file(file),
+                                  material::Library(std::vector<std::filesystem::path>{}));
+}
+
+fs::path fresh_folder(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("stalk-load-tests-" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+struct Lattice {
+  int nx = 3, ny = 3, nz = 49;
+  double r = 0.75e-3, bond_radius = 0.75e-3, sn = 1e10, st = 1e10;
+};
+
+/// Replaces the load case's specimen with a simple-cubic lattice beam along z (chains nx × ny,
+/// spacing 2r), bonded to its axis neighbours, and places the fixture again.
+void make_lattice(loadcase::LoadCase& lc, const Lattice& b) {
+  SystemBuilder s;
+  const double L = 2 * b.r;
+  const double density = lc.scene.materials[0].density;
+  for (int k = 0; k < b.nz; ++k)
+    for (int j = 0; j < b.ny; ++j)
+      for (int i = 0; i < b.nx; ++i)
+        s.add({(i - 0.5 * (b.nx - 1)) * L, (j - 0.5 * (b.ny - 1)) * L, k * L}, b.r, density,
+              1.2 * b.r);
+  const auto id = [&](int i, int j, int k) {
+    return static_cast<std::uint32_t>((k * b.ny + j) * b.nx + i);
+  };
+  for (int k = 0; k < b.nz; ++k)
+    for (int j = 0; j < b.ny; ++j)
+      for (int i = 0; i < b.nx; ++i) {
+        if (i + 1 < b.nx) s.bond(id(i, j, k), id(i + 1, j, k), b.bond_radius, b.sn, b.st);
+        if (j + 1 < b.ny) s.bond(id(i, j, k), id(i, j + 1, k), b.bond_radius, b.sn, b.st);
+        if (k + 1 < b.nz) s.bond(id(i, j, k), id(i, j, k + 1), b.bond_radius, b.sn, b.st);
+      }
+  lc.scene.particles = std::move(s.particles);
+  lc.scene.bonds = std::move(s.bonds);
+  lc.scene.velocity.assign(lc.scene.particles.size(), Vec3::Zero());
+  lc.scene.angular_velocity.assign(lc.scene.particles.size(), Vec3::Zero());
+  lc.layer_names = {"lattice"}, lc.family_names = {"lattice"};
+  lc.geometry = loadcase::measure(lc.scene, b.ny * L, 0.5 * b.ny * L);
+  lc.position = 0.5 * (lc.geometry.lower.z() + lc.geometry.upper.z());
+  loadcase::place_fixtures(lc);
+}
+
+/// Cells of a .vtp file, and how many have `array` equal to `value`.
+std::pair<long, long> count_cells(const fs::path& file, const char* array, double value) {
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkPolyData* data = reader->GetOutput();
+  REQUIRE(data != nullptr);
+  long n = 0;
+  if (vtkDataArray* a = data->GetCellData()->GetArray(array))
+    for (vtkIdType c = 0; c < a->GetNumberOfTuples(); ++c)
+      n += a->GetTuple1(c) == value ? 1 : 0;
+  return {data->GetNumberOfCells(), n};
+}
+
+/// The file of the last DataSet of a .pvd collection.
+fs::path last_frame(const fs::path& pvd) {
+  std::ifstream in(pvd);
+  std::string line, file;
+  while (std::getline(in, line))
+    if (const auto at = line.find("file=\""); at != std::string::npos)
+      file = line.substr(at + 6, line.find('"', at + 6) - at - 6);
+  REQUIRE_FALSE(file.empty());
+  return pvd.parent_path() / file;
+}
+
+TEST_CASE("bending a slender bonded beam gives E = Sn·L through Eq. (2)", "[verification][load]") {
+  loadcase::LoadCase lc = read_case("beam_bend.yaml");
+  const Lattice b;
+  make_lattice(lc, b);
+  const fs::path out = fresh_folder("beam-bend");
+  loadcase::RunControl control;
+  control.frames = false, control.plot = false;
+  const loadcase::RunResult r = loadcase::run_load_case(lc, out, control);
+  REQUIRE(r.status == "finished");
+
+  // The beam of the bonds: E = Sn·L, I = Σ A_b y² + n I_b over the n = nx·ny chains (y about
+  // the centroid, bending about x), each chain a column of bonds of area A_b = π R_b².
+  const double L = 2 * b.r, area = std::numbers::pi * b.bond_radius * b.bond_radius;
+  double inertia = 0.0;
+  for (int j = 0; j < b.ny; ++j) {
+    const double y = (j - 0.5 * (b.ny - 1)) * L;
+    inertia += b.nx * (area * y * y + 0.25 * area * b.bond_radius * b.bond_radius);
+  }
+  const double e_beam = b.sn * L;
+  // Eq. (2) with the section of the bonds: E = k L1³/(48 I) = EI / I.
+  const double rigidity = r.summary["derived"]["bend"]["flexural_rigidity"].get<double>();
+  const double e_eq2 = rigidity / inertia;
+  INFO("E from Eq. (2) " << e_eq2 << " Pa, beam value Sn·L " << e_beam << " Pa, fit R² "
+                         << r.summary["derived"]["initial_stiffness"]["r_squared"]);
+  record_verification("10 bend", "E from Eq. (2), lattice beam", "Sn·L, I of the bonds", 0.10,
+                      e_eq2 / e_beam - 1);
+}
+
+TEST_CASE("tension of a uniform tube peaks at the strength of the bonds crossing a section",
+          "[verification][load]") {
+  loadcase::LoadCase lc = read_case("tube_tension.yaml");
+  const fs::path out = fresh_folder("tube-tension");
+  const loadcase::RunResult r = loadcase::run_load_case(lc, out);
+  REQUIRE(r.status == "finished");
+
+  // Bound: in pure tension a bond fails at fn = σc·A_b, so no section can carry more than the
+  // sum of σc·π R_b² over the bonds that cross it; the weakest free section between the grips
+  // sets the bound. Expected: F_peak within 15 % below it and at most 2 % above it (dynamic
+  // overshoot of the drive).
+  const auto& p = lc.scene.particles;
+  const auto& bonds = lc.scene.bonds;
+  const double z_lo = lc.geometry.lower.z() + lc.fixture.grip_length;
+  const double z_hi = lc.geometry.upper.z() - lc.fixture.grip_length;
+  double bound = std::numeric_limits<double>::infinity();
+  for (double z = z_lo; z < z_hi; z += 0.25 * p.radius[0]) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < bonds.size(); ++k) {
+      const double a = p.position[bonds.i[k]].z(), c = p.position[bonds.j[k]].z();
+      if (std::min(a, c) < z && z < std::max(a, c))
+        sum +=
+            bonds.critical_normal_stress[k] * std::numbers::pi * bonds.radius[k] * bonds.radius[k];
+    }
+    if (sum > 0) bound = std::min(bound, sum);
+  }
+  const double peak = r.summary["derived"]["peak_force"].get<double>();
+  INFO("peak " << peak << " N, bound " << bound << " N");
+  CHECK(peak <= 1.02 * bound);
+  CHECK(peak >= 0.85 * bound);
+  record_verification("11 tension", "peak force, uniform tube", "Σ σc π R_b² across a section",
+                      0.15, peak / bound - 1);
+
+  SECTION("curve.csv, the last bonds frame and breaks.vtp agree on the broken bonds") {
+    const long broken = r.summary["broken_bonds"].get<long>();
+    REQUIRE(broken > 0);
+    CHECK(r.curve.broken.back() == broken);
+    std::ifstream csv(out / "curve.csv");
+    std::string line, last;
+    while (std::getline(csv, line))
+      if (!line.empty()) last = line;
+    std::vector<std::string> cells;
+    std::stringstream row(last);
+    for (std::string c; std::getline(row, c, ',');)
+      cells.push_back(c);
+    CHECK(std::stol(cells.at(6)) == broken);
+    const auto [n_cells, n_status2] = count_cells(last_frame(out / "bonds.pvd"), "status", 2);
+    CHECK(n_cells == static_cast<long>(bonds.size()));
+    CHECK(n_status2 == broken);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName((out / "breaks.vtp").c_str());
+    reader->Update();
+    CHECK(reader->GetOutput()->GetNumberOfPoints() == broken);
+    for (const char* pvd : {"particles.pvd", "bonds.pvd"}) {
+      vtkNew<vtkXMLPolyDataReader> frame;
+      frame->SetFileName(last_frame(out / pvd).c_str());
+      frame->Update();
+      CHECK(frame->GetOutput()->GetNumberOfPoints() > 0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stalk::test
