@@ -7,7 +7,7 @@ name: bend
 description: "Three-point bending of the 120 mm specimen over a 100 mm span"
 test: bend
 specimen: tomato_bend_120mm
-speed: 50 mm/s
+speed: 100 mm/s
 preload: 0.2 N
 fixture:
   type: three_point
@@ -15,5 +15,5 @@ fixture:
   support_radius: 5 mm
   indenter_radius: 5 mm
 stop:
-  displacement: 10 mm
+  displacement: 5 mm
   drop_to: 0.3

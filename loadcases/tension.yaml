@@ -5,7 +5,7 @@ name: tension
 description: "Axial tension of the 100 mm specimen between two 10 mm grips"
 test: tension
 specimen: tomato_tension_100mm
-speed: 50 mm/s
+speed: 100 mm/s
 preload: 0.2 N
 fixture:
   type: grips

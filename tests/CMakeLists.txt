@@ -51,3 +51,8 @@ add_test(NAME docs.user_guide_examples_build
                  -DDOC=${PROJECT_SOURCE_DIR}/docs/user-guide.md
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/doc-examples
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_examples.cmake)
+
+# The load-case pages of the user guide show the built-in load cases as they are.
+add_test(NAME docs.load_case_pages_show_the_files
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_load_case_pages.cmake)

@@ -31,7 +31,8 @@ nlohmann::json inputs_json(const LoadCase& lc, const sim::Simulation& sim) {
   if (lc.kind->name == "shear") {
     fixture["insert_thickness"] = f.insert_thickness, fixture["edge_angle"] = f.edge_angle;
     fixture["insert_height"] = f.insert_height;
-    if (f.type == "slotted") fixture["slot_width"] = f.slot_width;
+    if (f.type == "slotted")
+      fixture["slot_width"] = f.slot_width, fixture["hold_down"] = f.hold_down;
   }
   if (lc.kind->name == "bend")
     fixture["span"] = f.span, fixture["support_radius"] = f.support_radius,
@@ -134,6 +135,13 @@ double loading_force(const sim::Simulation& sim, const Loading& loading, base::V
 RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
                         const RunControl& control) {
   sim::Simulation sim = scene::make_simulation(lc.scene);
+  // The moving body runs at lc.speed whatever the scene says (a rate study changes only speed).
+  const base::Vec3 velocity = lc.speed * lc.loading.direction;
+  const auto body = static_cast<std::size_t>(lc.loading.index);
+  if (lc.loading.body == Loading::Body::tool)
+    sim.tools()[body].motion().velocity = velocity;
+  else
+    sim.grips()[body].velocity = velocity;
   const double dt = sim.time_step();
   const auto steps_per_row =
       std::max<std::int64_t>(1, std::llround(lc.curve_interval / (lc.speed * dt)));
@@ -151,7 +159,10 @@ RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
   bool preloaded = false;
   double travel0 = 0.0, peak = 0.0, next_frame = 0.0, last_frame = -1.0;
   std::size_t broken_at_frame = 0;
+  const bool shear = lc.kind->name == "shear";
   const auto frame = [&](double displacement, const char* reason) {
+    // The curve so far goes with every frame, so a long run can be watched as it goes.
+    io::write_atomic(out / "curve.csv", curve_csv(curve, lc.geometry.outer_diameter, shear));
     if (!frames || frames->frames_written() >= lc.frames.max - 1) return;
     frames->write(sim, displacement, reason);
     last_frame = displacement, broken_at_frame = sim.n_broken_bonds();
@@ -161,10 +172,19 @@ RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
   std::string diverged;
   try {
     while (true) {
-      sim.run(steps_per_row);
+      // The row's force is the mean over its steps: a box filter of width curve_interval, as a
+      // load cell averages; single-step DEM forces ring at the contacts' frequencies.
+      base::Vec3 components = base::Vec3::Zero();
+      double force = 0.0;
+      for (std::int64_t k = 0; k < steps_per_row; ++k) {
+        sim.step();
+        base::Vec3 load;
+        force += loading_force(sim, lc.loading, &load);
+        components += load;
+      }
+      force /= static_cast<double>(steps_per_row);
+      components /= static_cast<double>(steps_per_row);
       const double travel = lc.speed * dt * static_cast<double>(sim.step_count());
-      base::Vec3 components;
-      const double force = loading_force(sim, lc.loading, &components);
       if (!preloaded) {
         if (force >= lc.preload) {
           preloaded = true, travel0 = travel;
@@ -215,7 +235,6 @@ RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
     frames->write(sim, curve.size() ? curve.displacement.back() : 0.0, "end");
     frames->write_breaks(sim);
   }
-  const bool shear = lc.kind->name == "shear";
   io::write_atomic(out / "curve.csv", curve_csv(curve, lc.geometry.outer_diameter, shear));
 
   nlohmann::json derived = nlohmann::json::object();

@@ -6,15 +6,16 @@
 //   particles.pvd, bonds.pvd, tools.pvd with frames/*.vtp, and breaks.vtp
 //
 // The loop: the moving tool (or grip) starts `gap` clear of the specimen; every row of tool
-// travel (curve_interval, a whole number of steps) the force along the loading direction is
-// read. The curve starts at the first row whose force reaches the preload (displacement zero
-// there). Frames come at the frame interval of displacement, and, with on_break, at the first
-// row after bonds have broken (at most one per tenth of the interval), up to the cap less one;
-// the last frame is always written when the run ends. The run ends at the displacement limit,
-// when the force falls below drop_to of a peak above drop_after, when the tool has travelled
-// the gap plus the limit without reaching the preload, on an interrupt (files complete, status
-// "interrupted"), or when the simulation diverges (files complete, status "diverged", and
-// the NumericalError is thrown again after writing).
+// travel (curve_interval, a whole number of steps) the force along the loading direction,
+// averaged over the row's steps, is recorded. The curve starts at the first row whose force reaches
+// the preload (displacement zero there). Frames come at the frame interval of displacement, and,
+// with on_break, at the first row after bonds have broken (at most one per tenth of the interval),
+// up to the cap less one (curve.csv is rewritten with each, so a long run can be watched); the last
+// frame is always written when the run ends. The run ends at the displacement limit, when the force
+// falls below drop_to of a peak above drop_after, when the tool has travelled the gap plus the
+// limit without reaching the preload, on an interrupt (files complete, status "interrupted"), or
+// when the simulation diverges (files complete, status "diverged", and the NumericalError is thrown
+// again after writing).
 #pragma once
 
 #include <atomic>

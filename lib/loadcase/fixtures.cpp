@@ -82,6 +82,17 @@ void place_shear(LoadCase& lc) {
                                                 1e3 * f.insert_thickness));
     support("support_left", z_lo, z - 0.5 * f.slot_width);
     support("support_right", z + 0.5 * f.slot_width, z_hi);
+    if (f.hold_down) {
+      // Clamps resting on the specimen either side of the slot: its ends cannot lift.
+      const auto clamp = [&](std::string name, double z0, double z1) {
+        scene::ToolSpec t =
+            tool(lc, std::move(name), "box", {xc, g.upper.y() + hy, 0.5 * (z0 + z1)});
+        t.half_extents = {hx, hy, 0.5 * (z1 - z0)};
+        lc.scene.tools.push_back(t);
+      };
+      clamp("clamp_left", z_lo, z - 0.5 * f.slot_width);
+      clamp("clamp_right", z + 0.5 * f.slot_width, z_hi);
+    }
   } else {
     support("anvil", z_lo, z_hi);
   }

@@ -37,6 +37,7 @@ void read_fixture(LoadCase& lc, const config::Reader& root, const config::Docume
   fx.edge_angle = f.number("edge_angle");
   fx.insert_height = f.number("insert_height");
   fx.slot_width = f.maybe_number("slot_width").value_or(fx.insert_thickness + 1e-3);
+  fx.hold_down = f.boolean("hold_down");
   fx.support_radius = f.number("support_radius");
   fx.indenter_radius = f.number("indenter_radius");
   fx.span = f.maybe_number("span").value_or(0.0);

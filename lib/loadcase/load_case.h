@@ -40,6 +40,7 @@ struct Fixture {
   int material = 0;  ///< index into scene.materials
   // shear
   double insert_thickness = 0.0, edge_angle = 0.0, insert_height = 0.0, slot_width = 0.0;
+  bool hold_down = false;  ///< slotted: clamps on the specimen either side of the slot
   // bend
   double span = 0.0, support_radius = 0.0, indenter_radius = 0.0;
   // tension

@@ -43,6 +43,11 @@ struct LoadCaseSchemas {
         .doc(
             "shear, slotted: width of the slot under the insert. Default: the insert's "
             "thickness plus 1 mm.");
+    fixture.boolean("hold_down")
+        .fallback("false")
+        .doc(
+            "shear, slotted: steel clamps resting on the specimen either side of the slot, so "
+            "that its ends cannot lift while the insert pushes it into the slot.");
     fixture.number("span", length)
         .above(0)
         .doc(

@@ -17,6 +17,7 @@
 
 #include "config/document.h"
 #include "loadcase/driver.h"
+#include "loadcase/rate_study.h"
 #include "loadcase/registry.h"
 #include "sim_support.h"
 
@@ -186,6 +187,30 @@ TEST_CASE("tension of a uniform tube peaks at the strength of the bonds crossing
       CHECK(frame->GetOutput()->GetNumberOfPoints() > 0);
     }
   }
+}
+
+TEST_CASE("a rate study runs v, v/2 and v/4 and the elastic tube converges", "[load]") {
+  loadcase::LoadCase lc = read_case("tube_tension.yaml");
+  lc.stop.displacement = 0.3e-3, lc.stop.drop_to = 0.0;
+  const fs::path out = fresh_folder("rate-study");
+  loadcase::RunControl control;
+  control.frames = false, control.plot = false;
+  const loadcase::RateStudy s = loadcase::run_rate_study(lc, out, control);
+  REQUIRE(s.points.size() == 3);
+  for (int k = 0; k < 3; ++k) {
+    CHECK(s.points[k].speed == Approx(lc.speed / (1 << k)));
+    // Each run reached the stop displacement at its own speed: the grip really moved slower.
+    const auto j = nlohmann::json::parse(
+        std::ifstream(out / ("speed_" + std::to_string(1 << k)) / "summary.json"));
+    const double d = j["derived"]["final_displacement"].get<double>();
+    CHECK(d == Approx(0.3e-3).epsilon(0.01));
+    const double t_expected = d / s.points[k].speed;  // grips start at once: no gap
+    CHECK(j["simulated_time"].get<double>() == Approx(t_expected).epsilon(0.05));
+  }
+  // Below the bonds' strength the tube is elastic: its stiffness does not depend on the rate.
+  CHECK(s.stiffness_change[0] < loadcase::kRateTolerance);
+  CHECK(s.converged);
+  CHECK(fs::exists(out / "rate_study.md"));
 }
 
 }  // namespace
