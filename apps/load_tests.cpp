@@ -7,6 +7,7 @@
 #include <chrono>
 #include <csignal>
 #include <iostream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -134,7 +135,8 @@ void run_test(TestOptions& o, const loadcase::TestKind& kind) {
     if (tty) std::cerr << "\n";
     print_result(r, out);
   }
-  if (g_interrupt.load()) std::cerr << "interrupted: the files written are complete\n";
+  if (g_interrupt.load())
+    throw std::runtime_error("interrupted: the run folder's files are complete up to the stop");
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ name: bend
 description: "Three-point bending of the 120 mm specimen over a 100 mm span"
 test: bend
 specimen: tomato_bend_120mm
-speed: 100 mm/s
+speed: 50 mm/s
 preload: 0.2 N
 fixture:
   type: three_point

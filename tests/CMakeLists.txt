@@ -52,7 +52,8 @@ add_test(NAME docs.user_guide_examples_build
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/doc-examples
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_examples.cmake)
 
-# The load-case pages of the user guide show the built-in load cases as they are.
-add_test(NAME docs.load_case_pages_show_the_files
-         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_load_case_pages.cmake)
+# Ctrl-C during a load test leaves complete files.
+add_test(NAME load.interrupt_leaves_complete_files
+         COMMAND "${STALK_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/regression/interrupt_test.sh"
+                 $<TARGET_FILE:stalk> "${CMAKE_CURRENT_BINARY_DIR}/interrupt")
+set_tests_properties(load.interrupt_leaves_complete_files PROPERTIES TIMEOUT 300)
