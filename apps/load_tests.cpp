@@ -72,7 +72,7 @@ std::function<void(const loadcase::Progress&)> progress_line(const loadcase::Loa
   };
 }
 
-void print_result(const loadcase::RunResult& r, const std::filesystem::path& out) {
+void print_result(const loadcase::RunResult& r, const std::filesystem::path& out, bool frames) {
   const auto& s = r.summary;
   const auto& d = s["derived"];
   std::cout << fmt::format("{}: {} ({}) after {} steps of {:.4g} s in {:.1f} s\n",
@@ -92,8 +92,8 @@ void print_result(const loadcase::RunResult& r, const std::filesystem::path& out
                              clock_text(s["laboratory_rate"]["estimated_wall_seconds"]));
   for (const auto& w : r.warnings)
     std::cerr << "warning: " << w << "\n";
-  std::cout << "  wrote " << out.string()
-            << "/{curve.csv, summary.json, curve.png, curve.svg, *.pvd, frames/, breaks.vtp}\n";
+  std::cout << "  wrote " << out.string() << "/{curve.csv, summary.json, curve.png, curve.svg"
+            << (frames ? ", *.pvd, frames/, breaks.vtp}\n" : "}\n");
 }
 
 void run_test(TestOptions& o, const loadcase::TestKind& kind) {
@@ -133,7 +133,7 @@ void run_test(TestOptions& o, const loadcase::TestKind& kind) {
   } else {
     const loadcase::RunResult r = loadcase::run_load_case(lc, out, control);
     if (tty) std::cerr << "\n";
-    print_result(r, out);
+    print_result(r, out, control.frames);
   }
   if (g_interrupt.load())
     throw std::runtime_error("interrupted: the run folder's files are complete up to the stop");

@@ -12,6 +12,7 @@
 #include "base/error.h"
 #include "io/atomic_file.h"
 #include "scene/scene.h"
+#include "sim/energy_json.h"
 
 namespace stalk::apps {
 namespace {
@@ -36,20 +37,6 @@ void append_row(std::string& csv, const scene::Scene& s, const sim::Simulation& 
   for (std::size_t k = 0; k < s.series.size(); ++k)
     csv += fmt::format("{}{:.10g}", k ? "," : "", scene::sample(sim, s.series[k], energy));
   csv += "\n";
-}
-
-nlohmann::json energy_json(const sim::Energy& e) {
-  return {{"kinetic", e.kinetic},
-          {"bond_strain", e.bond_strain},
-          {"contact_strain", e.contact_strain},
-          {"potential", e.potential},
-          {"tool_work", e.tool_work},
-          {"grip_work", e.grip_work},
-          {"dissipated_contact", e.dissipated_contact},
-          {"dissipated_damping", e.dissipated_damping},
-          {"dissipated_bond_damping", e.dissipated_bond_damping},
-          {"broken_bonds", e.broken_bonds},
-          {"balance", e.balance()}};
 }
 
 void run_scene(const RunOptions& o) {
@@ -105,8 +92,8 @@ void run_scene(const RunOptions& o) {
       {"threads", s.settings.n_threads},
       {"broken_bonds", sim.n_broken_bonds()},
       {"neighbour_rebuilds", sim.n_rebuilds()},
-      {"energy_start", energy_json(start)},
-      {"energy_end", energy_json(end)},
+      {"energy_start", sim::energy_json(start)},
+      {"energy_end", sim::energy_json(end)},
       {"energy_balance_error",
        (end.balance() - start.balance()) /
            std::max({std::abs(start.balance()), std::abs(end.external_work()), 1e-300})},

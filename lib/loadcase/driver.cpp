@@ -11,6 +11,7 @@
 #include "loadcase/derived.h"
 #include "loadcase/plot.h"
 #include "loadcase/registry.h"
+#include "sim/energy_json.h"
 
 namespace stalk::loadcase {
 namespace {
@@ -105,9 +106,19 @@ std::string curve_csv(const Curve& c, double diameter, bool shear) {
   return s;
 }
 
+/// The largest ratio of stored energy (kinetic + bond strain) to the external work over the
+/// rows, where that work exceeds 1 µJ, and the displacement of that row.
+struct StoredExcess {
+  double ratio = 0.0, displacement = 0.0;
+};
+
 void push_row(Curve& c, const sim::Simulation& sim, double displacement, double force,
-              const base::Vec3& f) {
+              const base::Vec3& f, StoredExcess& excess) {
   const sim::Energy e = sim.energy();
+  if (e.external_work() > 1e-6) {
+    const double ratio = (e.kinetic + e.bond_strain) / e.external_work();
+    if (ratio > excess.ratio) excess = {ratio, displacement};
+  }
   c.time.push_back(sim.time()), c.displacement.push_back(displacement), c.force.push_back(force);
   c.fx.push_back(f.x()), c.fy.push_back(f.y()), c.fz.push_back(f.z());
   c.broken.push_back(static_cast<std::int64_t>(sim.n_broken_bonds()));
@@ -146,6 +157,8 @@ RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
   const auto steps_per_row =
       std::max<std::int64_t>(1, std::llround(lc.curve_interval / (lc.speed * dt)));
 
+  const sim::Energy energy_start = sim.energy();
+  const double balance_start = energy_start.balance();
   std::filesystem::create_directories(out);
   std::filesystem::remove_all(out / "frames");
   std::optional<io::FrameSeries> frames;
@@ -156,6 +169,7 @@ RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
 
   RunResult result;
   Curve& curve = result.curve;
+  StoredExcess stored_excess;
   bool preloaded = false;
   double travel0 = 0.0, peak = 0.0, next_frame = 0.0, last_frame = -1.0;
   std::size_t broken_at_frame = 0;
@@ -197,7 +211,7 @@ RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
       }
       if (preloaded) {
         const double d = travel - travel0;
-        push_row(curve, sim, d, force, components);
+        push_row(curve, sim, d, force, components, stored_excess);
         peak = std::max(peak, force);
         if (d >= next_frame) {
           frame(d, curve.size() == 1 ? "preload" : "interval");
@@ -244,6 +258,17 @@ RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
     derived = lc.kind->derive(lc, curve, derive(curve, options));
   }
   const sim::Energy energy = sim.energy();
+  // The energy account of docs/theory.md §16 over the run (reported, not judged: its
+  // dissipation terms and the incremental bonds' strain energy are not exact over large
+  // rotations). Energy created shows more plainly as more energy stored than the tools put in.
+  const double balance_error =
+      (energy.balance() - balance_start) / std::max(std::abs(energy.external_work()), 1e-300);
+  if (stored_excess.ratio > kStoredOverWorkLimit)
+    result.warnings.push_back(fmt::format(
+        "the particles and bonds held {:.1f} times the work the tools had done (at {:.4g} mm): "
+        "energy was created, so the time step {:.4g} s is too large for this specimen and "
+        "fixture; try a smaller time_step",
+        stored_excess.ratio, 1e3 * stored_excess.displacement, dt));
   const double steps = static_cast<double>(sim.step_count());
   nlohmann::json summary = {
       {"tool", "stalkdem"},
@@ -263,6 +288,10 @@ RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
       {"wall_seconds", seconds},
       {"particle_steps_per_second",
        seconds > 0 ? static_cast<double>(sim.particles().size()) * steps / seconds : 0.0},
+      {"energy_start", sim::energy_json(energy_start)},
+      {"energy_end", sim::energy_json(energy)},
+      {"energy_balance_error", balance_error},
+      {"stored_over_work_max", stored_excess.ratio},
       {"kinetic_over_external_work",
        energy.external_work() != 0 ? energy.kinetic / std::abs(energy.external_work()) : 0.0},
       {"warnings", lc.scene.warnings}};
@@ -283,7 +312,7 @@ RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
     if (const PlotOutcome p = plot_curve(out, plot); !p.warning.empty())
       result.warnings.push_back(p.warning);
   }
-  summary["plot_warnings"] = result.warnings;
+  summary["run_warnings"] = result.warnings;
   io::write_atomic(out / "summary.json", summary.dump(2) + "\n");
   result.summary = std::move(summary);
   if (!diverged.empty()) throw base::NumericalError(diverged);

@@ -30,6 +30,13 @@
 
 namespace stalk::loadcase {
 
+/// (kinetic + bond strain energy) / external work at any row above which a run is warned
+/// that energy was created (summary.json stored_over_work_max). Measured on the default shear
+/// test: at most 1.14 at stable steps (7.85e-7 and 3.9e-7 s, where the peak force agrees to
+/// 0.4 %; the incremental bonds' strain energy drifts from their work over large rotations) and
+/// 11.4 at the paper's 1.57e-6 s, where bonds break that do not break at the smaller steps.
+inline constexpr double kStoredOverWorkLimit = 2.0;
+
 struct Progress {
   bool preloaded = false;
   double travel = 0.0;        ///< m since the start

@@ -194,6 +194,14 @@ void check_scene(Scene& s, const config::Reader& r, std::string_view tools_key) 
            fmt::format("expected at most the bonds' stability limit {:.4g} s (particle {}), "
                        "found {:.4g} s",
                        limits.bond_stable, limits.bond_critical, st.time_step));
+  if (st.time_step > st.bond_fraction * limits.bond_stable)
+    s.warnings.push_back(fmt::format(
+        "{}: warning: time_step {:.4g} s is {:.0f} % of the bonds' stability limit {:.4g} s "
+        "(the automatic step keeps bond_fraction = {:g} of it); where bonded spheres also touch, "
+        "their Hertz contact stiffens the pair and the run can gain energy (summary.json "
+        "energy_balance_error)",
+        r.location_of("time_step").str(), st.time_step, 100 * st.time_step / limits.bond_stable,
+        limits.bond_stable, st.bond_fraction));
   if (st.time_step > limits.rayleigh)
     s.warnings.push_back(fmt::format(
         "{}: warning: time_step {:.4g} s is above the Rayleigh step {:.4g} s; contacts may be "
