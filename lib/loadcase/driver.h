@@ -31,11 +31,12 @@
 namespace stalk::loadcase {
 
 /// (kinetic + bond strain energy) / external work at any row above which a run is warned
-/// that energy was created (summary.json stored_over_work_max). Measured on the default shear
-/// test: at most 1.14 at stable steps (7.85e-7 and 3.9e-7 s, where the peak force agrees to
-/// 0.4 %; the incremental bonds' strain energy drifts from their work over large rotations) and
-/// 11.4 at the paper's 1.57e-6 s, where bonds break that do not break at the smaller steps.
-inline constexpr double kStoredOverWorkLimit = 2.0;
+/// that energy was created (summary.json stored_over_work_max). No state can hold more than the
+/// work done on it; the incremental bonds' strain energy is not exactly their work over large
+/// rotations, so the limit leaves 20 %. Measured on the default shear test to 10 mm: 0.82 at
+/// 3.9e-7 s, 1.14 at 7.85e-7 s, 0.98 / 1.30 / 1.95 at the automatic 8.26e-7 s and 100 / 50 /
+/// 25 mm/s (the gain grows with the number of steps), 11.4 at the paper's 1.57e-6 s.
+inline constexpr double kStoredOverWorkLimit = 1.2;
 
 struct Progress {
   bool preloaded = false;
