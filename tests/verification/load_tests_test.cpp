@@ -213,5 +213,34 @@ TEST_CASE("a rate study runs v, v/2 and v/4 and the elastic tube converges", "[l
   CHECK(fs::exists(out / "rate_study.md"));
 }
 
+TEST_CASE("the paper's step makes the shear test gain energy; the automatic step does not",
+          "[verification][load]") {
+  // The finding of docs/load-cases/shear.md, pinned: at 1.57e-6 s (95 % of the bonds' limit)
+  // the bonds come to hold more energy than the insert has put in; at the automatic step they
+  // hold less. Both to 3.2 mm of travel, where the paper's step is already well past the limit.
+  const fs::path file = fs::path(STALK_SOURCE_DIR) / "loadcases/shear.yaml";
+  loadcase::LoadCase lc = loadcase::read_load_case(
+      config::Document::load_file(file), material::Library(std::vector<std::filesystem::path>{}));
+  lc.stop.displacement = 3.2e-3, lc.stop.drop_to = 0.0;
+  loadcase::RunControl control;
+  control.frames = false, control.plot = false;
+
+  const loadcase::RunResult stable =
+      loadcase::run_load_case(lc, fresh_folder("shear-auto"), control);
+  const double ratio_stable = stable.summary["stored_over_work_max"].get<double>();
+  INFO("automatic step " << stable.summary["time_step"] << " s: max stored/work " << ratio_stable);
+  CHECK(ratio_stable < loadcase::kStoredOverWorkLimit);
+  CHECK(stable.warnings.empty());
+
+  lc.speed = 50e-3, lc.scene.settings.time_step = 1.57e-6;
+  const loadcase::RunResult paper =
+      loadcase::run_load_case(lc, fresh_folder("shear-paper-step"), control);
+  const double ratio_paper = paper.summary["stored_over_work_max"].get<double>();
+  INFO("1.57e-6 s: max stored/work " << ratio_paper);
+  CHECK(ratio_paper > 2 * loadcase::kStoredOverWorkLimit);
+  REQUIRE_FALSE(paper.warnings.empty());
+  CHECK(paper.warnings[0].find("energy was created") != std::string::npos);
+}
+
 }  // namespace
 }  // namespace stalk::test
