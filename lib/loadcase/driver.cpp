@@ -26,19 +26,9 @@ nlohmann::json vec(const base::Vec3& v) {
 nlohmann::json inputs_json(const LoadCase& lc, const sim::Simulation& sim) {
   const Fixture& f = lc.fixture;
   const sim::Settings& st = lc.scene.settings;
-  nlohmann::json fixture = {
-      {"type", f.type},
-      {"material", lc.scene.materials[static_cast<std::size_t>(f.material)].name}};
-  if (lc.kind->name == "shear") {
-    fixture["insert_thickness"] = f.insert_thickness, fixture["edge_angle"] = f.edge_angle;
-    fixture["insert_height"] = f.insert_height;
-    if (f.type == "slotted")
-      fixture["slot_width"] = f.slot_width, fixture["hold_down"] = f.hold_down;
-  }
-  if (lc.kind->name == "bend")
-    fixture["span"] = f.span, fixture["support_radius"] = f.support_radius,
-    fixture["indenter_radius"] = f.indenter_radius;
-  if (lc.kind->name == "tension") fixture["grip_length"] = f.grip_length;
+  nlohmann::json fixture = lc.kind->fixture_json(f);
+  fixture["type"] = f.type;
+  fixture["material"] = lc.scene.materials[static_cast<std::size_t>(f.material)].name;
   if (!f.mesh.empty()) fixture["mesh"] = f.mesh.string(), fixture["mesh_scale"] = f.mesh_scale;
   nlohmann::json tools = nlohmann::json::array();
   for (const auto& t : lc.scene.tools)
@@ -78,7 +68,7 @@ nlohmann::json inputs_json(const LoadCase& lc, const sim::Simulation& sim) {
             {"upper", vec(lc.geometry.upper)},
             {"outer_diameter", lc.geometry.outer_diameter},
             {"wall", lc.geometry.wall},
-            {"length", lc.geometry.length}}},
+            {"length", lc.geometry.length()}}},
           {"settings",
            {{"time_step", sim.time_step()},
             {"time_step_given", st.time_step > 0},
@@ -173,7 +163,7 @@ RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
   bool preloaded = false;
   double travel0 = 0.0, peak = 0.0, next_frame = 0.0, last_frame = -1.0;
   std::size_t broken_at_frame = 0;
-  const bool shear = lc.kind->name == "shear";
+  const bool shear = lc.kind->radial_strain;
   const auto frame = [&](double displacement, const char* reason) {
     // The curve so far goes with every frame, so a long run can be watched as it goes.
     io::write_atomic(out / "curve.csv", curve_csv(curve, lc.geometry.outer_diameter, shear));

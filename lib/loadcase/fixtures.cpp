@@ -105,7 +105,7 @@ void place_bend(LoadCase& lc) {
   Fixture& f = lc.fixture;
   const double z = lc.position, width = g.upper.x() - g.lower.x();
   const double xc = 0.5 * (g.lower.x() + g.upper.x());
-  if (f.span <= 0) f.span = g.length - 4.0 * f.support_radius - 10e-3;
+  if (f.span <= 0) f.span = g.length() - 4.0 * f.support_radius - 10e-3;
   if (f.span <= 0)
     lc.fail("fixture.span",
             fmt::format("expected a span: the default (length − 4 support radii − 10 mm) is "
@@ -135,11 +135,11 @@ void place_bend(LoadCase& lc) {
 void place_tension(LoadCase& lc) {
   const Geometry& g = lc.geometry;
   const double grip = lc.fixture.grip_length;
-  if (2.0 * grip >= g.length)
+  if (2.0 * grip >= g.length())
     lc.fail("fixture.grip_length",
             fmt::format("expected two grips shorter than the specimen ({:.4g} mm), found "
                         "2 × {:.4g} mm",
-                        1e3 * g.length, 1e3 * grip));
+                        1e3 * g.length(), 1e3 * grip));
   scene::GripSpec fixed, pulled;
   fixed.name = "grip_fixed", pulled.name = "grip_pulled";
   const auto& p = lc.scene.particles;
@@ -152,7 +152,7 @@ void place_tension(LoadCase& lc) {
   pulled.velocity = {0, 0, lc.speed};
   lc.scene.grips = {fixed, pulled};
   lc.loading = {Loading::Body::grip, 1, {0, 0, 1}};
-  if (lc.stop.displacement <= 0) lc.stop.displacement = 0.05 * g.length;
+  if (lc.stop.displacement <= 0) lc.stop.displacement = 0.05 * g.length();
 }
 
 void place_compress(LoadCase& lc) {
@@ -179,7 +179,7 @@ void place_compress(LoadCase& lc) {
   lc.scene.tools = {top, bottom};
   lc.loading = {Loading::Body::tool, 0, velocity.normalized()};
   if (lc.stop.displacement <= 0)
-    lc.stop.displacement = axial ? 0.3 * g.length : 0.5 * g.outer_diameter;
+    lc.stop.displacement = axial ? 0.3 * g.length() : 0.5 * g.outer_diameter;
 }
 
 }  // namespace stalk::loadcase

@@ -71,7 +71,6 @@ Geometry measure(const scene::Scene& scene, double outer_diameter, double wall) 
     g.upper = g.upper.cwiseMax(p.position[k] + base::Vec3::Constant(p.radius[k]));
   }
   g.outer_diameter = outer_diameter, g.wall = wall;
-  g.length = g.upper.z() - g.lower.z();
   return g;
 }
 
@@ -92,19 +91,15 @@ LoadCase read_load_case(const config::Document& doc, const material::Library& li
   lc.specimen_name = r.text("specimen");
   specimen::Specimen sp =
       specimen::build(specimen::read_spec(scene::load_specimen(r, doc), library));
-  s.warnings = sp.spec.warnings;
-  s.materials = sp.spec.materials;
-  s.particles = std::move(sp.particles);
-  s.bonds = std::move(sp.bonds);
-  s.velocity.assign(s.particles.size(), base::Vec3::Zero());
-  s.angular_velocity.assign(s.particles.size(), base::Vec3::Zero());
   lc.layer_names = sp.layer_names;
   for (const auto& f : sp.families)
     lc.family_names.push_back(f.name);
   int rings = 0;
   for (const auto& l : sp.spec.layers)
     rings += l.rings;
-  lc.geometry = measure(s, sp.spec.outline.diameter_x, 2.0 * sp.spec.particle_radius * rings);
+  const double diameter = sp.spec.outline.diameter_x, wall = 2.0 * sp.spec.particle_radius * rings;
+  scene::set_specimen(s, std::move(sp), base::Vec3::Zero());
+  lc.geometry = measure(s, diameter, wall);
 
   lc.speed = r.number("speed");
   lc.preload = r.number("preload");
@@ -140,10 +135,11 @@ LoadCase read_load_case(const config::Document& doc, const material::Library& li
 void place_fixtures(LoadCase& lc) {
   scene::Scene& s = lc.scene;
   s.tools.clear(), s.grips.clear();
-  const bool axial = lc.kind->name == "tension" || lc.fixture.type == "platens";
-  if (lc.default_gravity)
-    s.settings.gravity = axial ? base::Vec3(0, 0, -9.81) : base::Vec3(0, -9.81, 0);
   lc.kind->place(lc);
+  // The specimen stands as in the testing machine: an axial test loads along z.
+  if (lc.default_gravity)
+    s.settings.gravity =
+        lc.loading.direction.z() != 0 ? base::Vec3(0, 0, -9.81) : base::Vec3(0, -9.81, 0);
   if (lc.stop.displacement <= 0) lc.fail("stop.displacement", "expected a positive limit");
   if (lc.frames.interval <= 0) lc.frames.interval = lc.stop.displacement / 20.0;
   if (lc.curve_interval <= 0) lc.curve_interval = lc.stop.displacement / 2000.0;

@@ -74,7 +74,8 @@ struct Geometry {
   base::Vec3 lower = base::Vec3::Zero(), upper = base::Vec3::Zero();  ///< of the spheres' surfaces
   double outer_diameter = 0.0;  ///< m, the outline's diameter (along x)
   double wall = 0.0;            ///< m, wall thickness of the model (rings · 2r)
-  double length = 0.0;          ///< m, upper.z − lower.z
+
+  double length() const { return upper.z() - lower.z(); }  ///< m, along the axis
 };
 
 struct LoadCase {

@@ -24,6 +24,15 @@ int material_index(Scene& s, const material::Library& library, const config::Doc
   return static_cast<int>(s.materials.size()) - 1;
 }
 
+void set_specimen(Scene& s, specimen::Specimen&& specimen, const Vec3& velocity) {
+  s.warnings.insert(s.warnings.end(), specimen.spec.warnings.begin(), specimen.spec.warnings.end());
+  s.materials = std::move(specimen.spec.materials);
+  s.particles = std::move(specimen.particles);
+  s.bonds = std::move(specimen.bonds);
+  s.velocity.assign(s.particles.size(), velocity);
+  s.angular_velocity.assign(s.particles.size(), Vec3::Zero());
+}
+
 config::Document load_specimen(const config::Reader& r, const config::Document& scene) {
   const std::string name = r.text("specimen");
   const std::filesystem::path file = scene.folder() / name;
@@ -218,15 +227,9 @@ Scene read_scene(const config::Document& doc, const material::Library& library) 
   s.duration = r.number("duration");
   s.settings = read_settings(r);
   s.damping = read_damping_form(r);
-  if (r.has("specimen")) {
-    specimen::Specimen sp = specimen::build(specimen::read_spec(load_specimen(r, doc), library));
-    s.warnings.insert(s.warnings.end(), sp.spec.warnings.begin(), sp.spec.warnings.end());
-    s.materials = sp.spec.materials;
-    s.particles = std::move(sp.particles);
-    s.bonds = std::move(sp.bonds);
-    s.velocity.assign(s.particles.size(), r.vector("initial_velocity"));
-    s.angular_velocity.assign(s.particles.size(), Vec3::Zero());
-  }
+  if (r.has("specimen"))
+    set_specimen(s, specimen::build(specimen::read_spec(load_specimen(r, doc), library)),
+                 r.vector("initial_velocity"));
   const std::size_t first_listed = s.particles.size();
   read_particles(s, r, doc, library);
   if (s.particles.size() == 0) r.fail("", "expected particles: give 'specimen' or 'particles'");

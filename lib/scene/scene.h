@@ -97,6 +97,10 @@ Scene read_scene(const config::Document& doc, const material::Library& library);
 int material_index(Scene& scene, const material::Library& library, const config::Document& doc,
                    const config::Reader& r, const std::string& key);
 
+/// Makes a built specimen the scene's particles, bonds and materials (its warnings join the
+/// scene's), every particle moving at `velocity`. Its name tables are not kept.
+void set_specimen(Scene& scene, specimen::Specimen&& specimen, const Vec3& velocity);
+
 /// The specimen file named by key `specimen` of `r`: a file relative to `doc`'s folder, or a
 /// built-in specimen (InputError naming both otherwise).
 config::Document load_specimen(const config::Reader& r, const config::Document& doc);
