@@ -29,10 +29,9 @@ std::string csv_header(const scene::Scene& s) {
   return h + "\n";
 }
 
-void append_row(std::string& csv, const scene::Scene& s, const sim::Simulation& sim) {
-  const bool needs_energy = std::any_of(s.series.begin(), s.series.end(), [](const auto& p) {
-    return p.kind == scene::Probe::Kind::energy;
-  });
+/// One row of series.csv; the energy account is summed only when a column needs it.
+void append_row(std::string& csv, const scene::Scene& s, const sim::Simulation& sim,
+                bool needs_energy) {
   const sim::Energy energy = needs_energy ? sim.energy() : sim::Energy{};
   for (std::size_t k = 0; k < s.series.size(); ++k)
     csv += fmt::format("{}{:.10g}", k ? "," : "", scene::sample(sim, s.series[k], energy));
@@ -54,7 +53,10 @@ void run_scene(const RunOptions& o) {
   const sim::Energy start = sim.energy();
 
   std::string csv = csv_header(s);
-  append_row(csv, s, sim);
+  const bool needs_energy = std::any_of(s.series.begin(), s.series.end(), [](const auto& p) {
+    return p.kind == scene::Probe::Kind::energy;
+  });
+  append_row(csv, s, sim, needs_energy);
   double next_sample = s.record_interval;
   std::string failure;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -62,7 +64,7 @@ void run_scene(const RunOptions& o) {
     while (sim.time() < s.duration * (1 - 1e-12)) {
       sim.step();
       if (sim.time() >= next_sample * (1 - 1e-12)) {
-        append_row(csv, s, sim);
+        append_row(csv, s, sim, needs_energy);
         next_sample += s.record_interval;
       }
     }

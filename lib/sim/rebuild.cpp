@@ -114,6 +114,7 @@ void Simulation::rebuild() {
   std::copy(particles_.position.begin(), particles_.position.end(),
             motion_.position_at_build.begin());
   max_drift_sq_ = 0.0;
+  size_partials();
 }
 
 }  // namespace stalk::sim

@@ -126,7 +126,6 @@ void Simulation::refresh() {
   const std::size_t n_breaks = breaks_.size();
   increment_dt_ = 0.0;
   rebuild();
-  size_partials();
   compute_forces();
   sensor_pass(false);
   increment_dt_ = dt_;
@@ -137,7 +136,6 @@ void Simulation::refresh() {
 }
 
 void Simulation::step() {
-  size_partials();
   // One team for the whole step: the serial parts run on one thread between barriers, and an
   // error there (a diverging run) is carried out of the region and rethrown.
   std::exception_ptr failure;
@@ -157,7 +155,7 @@ void Simulation::step() {
           tool_angle_since_build_[t] += tools_[t].motion().angular_velocity.norm() * dt_;
         }
         // 3: neighbours.
-        if (needs_rebuild()) rebuild(), size_partials();
+        if (needs_rebuild()) rebuild();
       } catch (...) {
         failure = std::current_exception();
       }
@@ -189,7 +187,8 @@ void Simulation::run(std::int64_t n_steps) {
 }
 
 void Simulation::size_partials() {
-  // Grown only when the stores grow (at a rebuild), so the step loop does not allocate.
+  // Called at the end of every rebuild, the one place the stores grow, so the step loop does
+  // not allocate.
   const auto grow = [](auto& v, std::size_t n) {
     if (v.size() < n) v.resize(n);
   };
