@@ -1,10 +1,7 @@
 // The step loop allocates nothing on the heap: the default specimen pressed by a moving tool
 // and pulled by a grip, counted through the global operator new after a warm-up (in which the
 // neighbour list reaches its working size). Exit code 0 when no allocation was seen.
-#include <atomic>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 
 #include "config/document.h"
 #include "material/material.h"
@@ -12,48 +9,7 @@
 #include "specimen/specimen.h"
 #include "tool/shape.h"
 
-// Counted through the global operator new; under AddressSanitizer, which owns operator new,
-// through its allocation hooks (which also see malloc: stricter still).
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> n_allocations{0};
-void count() {
-  if (counting.load(std::memory_order_relaxed)) n_allocations.fetch_add(1);
-}
-}  // namespace
-#if defined(__SANITIZE_ADDRESS__)
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*,
-                                                                  std::size_t),
-                                                         void (*)(const volatile void*));
-namespace {
-void on_malloc(const volatile void*, std::size_t) {
-  count();
-}
-void on_free(const volatile void*) {}
-[[maybe_unused]] const int hooks = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
-}  // namespace
-#else
-void* operator new(std::size_t n) {
-  count();
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  return operator new(n);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-#endif
+#include "allocation_counter.h"
 
 int main() {
   using namespace stalk;
@@ -76,10 +32,9 @@ int main() {
     if (sim.particles().position[p].z() > 78e-3) end.push_back(p);
   sim.add_grip("end", end, {0, 0, 0.2});
   sim.run(500);
-  counting = true;
+  const long before = test::allocation_count();
   sim.run(4000);
-  counting = false;
-  const long n = n_allocations.load();
+  const long n = test::allocation_count() - before;
   std::printf("%ld heap allocations in 4000 steps (%zu rebuilds, %d tool contacts, %zu broken)\n",
               n, sim.n_rebuilds(), sim.tools()[0].sensor().n_contacts, sim.n_broken_bonds());
   if (sim.tools()[0].sensor().n_contacts == 0) {

@@ -1,50 +1,18 @@
 // Analytic tool shapes (plane, box, cylinder, prism, wedge) against hand-computed distances and
 // normals, their common properties, and closest() making no allocation.
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <numbers>
 #include <stdexcept>
 
+#include "allocation_counter.h"
 #include "shape_checks.h"
 
 using namespace stalk;
+using test::allocation_count;
 using test::check_closest;
 using test::check_vec;
 using tool::Vec2;
 using tool::Vec3;
-
-// Every allocation of the test program is counted, so that a test can show that a call makes
-// none. Normally by replacing operator new (keeping the default behaviour: malloc and free);
-// under AddressSanitizer, which owns operator new, through its allocation hooks.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-#if defined(__SANITIZE_ADDRESS__)
-extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*,
-                                                                  std::size_t),
-                                                         void (*)(const volatile void*));
-namespace {
-void on_malloc(const volatile void*, std::size_t) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-void on_free(const volatile void*) {}
-[[maybe_unused]] const int g_hooks = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
-}  // namespace
-#else
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-#endif
 
 namespace {
 
@@ -215,17 +183,17 @@ TEST_CASE("closest() allocates nothing", "[tool]") {
   shapes.push_back(tool::make_mesh(box.vertices, box.triangles()));
   const auto points = test::random_points(500, Vec3::Constant(-5), Vec3::Constant(5), 3);
   double sum = 0;
-  const long before = g_allocations.load();
+  const long before = allocation_count();
   for (const auto& s : shapes)
     for (const auto& p : points)
       sum += s->closest(p).distance;
-  const long after = g_allocations.load();
+  const long after = allocation_count();
   CHECK(after == before);
   // The counter does count: one allocation that the optimiser cannot drop.
   static void* volatile sink = nullptr;
-  const long before_probe = g_allocations.load();
+  const long before_probe = allocation_count();
   sink = ::operator new(64);
-  const long after_probe = g_allocations.load();
+  const long after_probe = allocation_count();
   ::operator delete(sink);
   CHECK(after_probe == before_probe + 1);
   CHECK(std::isfinite(sum));
