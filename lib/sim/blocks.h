@@ -16,7 +16,7 @@ inline std::size_t n_blocks(std::size_t n) {
 }
 
 /// Runs f on a team of n_threads (one thread when n_threads ≤ 1); f's for_blocks loops share
-/// the team, so a step forks three times rather than once per pass.
+/// the team, so a step forks once rather than once per pass.
 template <class F>
 void parallel_region(int n_threads, F&& f) {
 #pragma omp parallel num_threads(n_threads) if (n_threads > 1)

@@ -24,10 +24,6 @@ double contact_energy(const contact::ContactForces& f, double overlap, const Vec
 
 }  // namespace
 
-void Simulation::interaction_region() {
-  parallel_region(settings_.n_threads, [&] { interaction_blocks(); });
-}
-
 void Simulation::interaction_blocks() {
   for_blocks(bonds_.size(),
              [&](std::size_t b, std::size_t i, std::size_t e) { bond_block(b, i, e); });
@@ -38,7 +34,7 @@ void Simulation::interaction_blocks() {
 }
 
 void Simulation::compute_forces() {
-  interaction_region();
+  parallel_region(settings_.n_threads, [&] { interaction_blocks(); });
   finish_interactions();
   parallel_region(settings_.n_threads, [&] {
     for_blocks(particles_.size(),

@@ -121,7 +121,6 @@ class Simulation {
   bool needs_rebuild() const;
   void rebuild();
   void build_bond_adjacency();
-  void interaction_region();
   void interaction_blocks();  ///< inside a parallel region; no barrier at the end
   void compute_forces();
   void sensor_pass(bool accumulate_work);
