@@ -97,12 +97,14 @@ void print_result(const loadcase::RunResult& r, const std::filesystem::path& out
 }
 
 void run_test(TestOptions& o, const loadcase::TestKind& kind) {
-  // --set specimen.KEY=VALUE reaches the specimen file the load case names.
-  std::vector<std::string> own, specimen;
-  loadcase::split_specimen_overrides(o.input.overrides, own, specimen);
+  // --set specimen.KEY=VALUE reaches the specimen file the load case names, and
+  // --set interactions.A.B.KEY=VALUE the interaction pairs.
+  std::vector<std::string> own;
+  loadcase::InputOverrides others;
+  loadcase::split_overrides(o.input.overrides, own, others);
   o.input.overrides = own;
   const config::Document doc = load_case_document(o, kind);
-  const loadcase::LoadCase lc = loadcase::read_load_case(doc, make_library(o.input), specimen);
+  const loadcase::LoadCase lc = loadcase::read_load_case(doc, make_library(o.input), others);
   if (lc.kind != &kind)
     lc.fail("test", fmt::format("expected a {} load case for `stalk {}`, found test: {}", kind.name,
                                 kind.name, lc.kind->name));

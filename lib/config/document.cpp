@@ -95,7 +95,11 @@ Document Document::load_text(const std::string& text, std::string name,
 }
 
 void Document::apply_override(const std::string& assignment) {
-  const base::SourceLocation where{"command line (--set " + assignment + ")"};
+  apply_override(assignment, assignment);
+}
+
+void Document::apply_override(const std::string& assignment, const std::string& shown_as) {
+  const base::SourceLocation where{"command line (--set " + shown_as + ")"};
   const auto eq = assignment.find('=');
   if (eq == std::string::npos)
     throw base::InputError(where, "", "expected --set KEY.PATH=VALUE, found no '='");
@@ -157,7 +161,7 @@ void Document::apply_override(const std::string& assignment) {
            (p.size() == canonical.size() || p[canonical.size()] == '.' ||
             p[canonical.size()] == '[');
   });
-  overrides_[canonical] = assignment;
+  overrides_[canonical] = shown_as;
 }
 
 base::SourceLocation Document::locate(const std::string& key_path, const YAML::Node& node) const {

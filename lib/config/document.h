@@ -29,6 +29,9 @@ class Document {
   /// Applies "a.b.c=value" (list elements as `layers[1]` or `layers.1`). The value is parsed
   /// as YAML, so lists and maps may be given: --set 'nodes=[]'.
   void apply_override(const std::string& assignment);
+  /// The same, but messages about the value name `shown_as` (the --set the user wrote, when
+  /// `assignment` is what it was translated into).
+  void apply_override(const std::string& assignment, const std::string& shown_as);
 
   const YAML::Node& root() const { return root_; }
   const std::string& name() const { return name_; }

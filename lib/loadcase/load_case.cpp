@@ -74,18 +74,19 @@ Geometry measure(const scene::Scene& scene, double outer_diameter, double wall) 
   return g;
 }
 
-void split_specimen_overrides(const std::vector<std::string>& all,
-                              std::vector<std::string>& load_case,
-                              std::vector<std::string>& specimen) {
+void split_overrides(const std::vector<std::string>& all, std::vector<std::string>& load_case,
+                     InputOverrides& others) {
   for (const std::string& o : all)
     if (o.starts_with(kSpecimenPrefix))
-      specimen.push_back(o.substr(kSpecimenPrefix.size()));
+      others.specimen.push_back(o.substr(kSpecimenPrefix.size()));
+    else if (o.starts_with(material::kInteractionsPrefix))
+      others.interactions.push_back(o.substr(material::kInteractionsPrefix.size()));
     else
       load_case.push_back(o);
 }
 
 LoadCase read_load_case(const config::Document& doc, const material::Library& library,
-                        const std::vector<std::string>& specimen_overrides) {
+                        const InputOverrides& overrides) {
   const config::Reader r(doc, load_case_schema());
   LoadCase lc;
   lc.name = r.text("name");
@@ -101,7 +102,7 @@ LoadCase read_load_case(const config::Document& doc, const material::Library& li
   lc.default_gravity = !r.has("gravity");
   lc.specimen_name = r.text("specimen");
   config::Document specimen_doc = scene::load_specimen(r, doc);
-  for (const std::string& o : specimen_overrides)
+  for (const std::string& o : overrides.specimen)
     specimen_doc.apply_override(o);
   specimen::Specimen sp = specimen::build(specimen::read_spec(specimen_doc, library));
   lc.layer_names = sp.layer_names;
@@ -140,7 +141,7 @@ LoadCase read_load_case(const config::Document& doc, const material::Library& li
   remember(lc, r, "test");
 
   place_fixtures(lc);
-  s.interactions = library.interactions(doc.folder());
+  s.interactions = library.interactions(doc.folder(), overrides.interactions);
   scene::check_scene(s, r, "fixture");
   return lc;
 }

@@ -106,21 +106,27 @@ struct LoadCase {
 
 const config::Schema& load_case_schema();
 
+/// Overrides that reach past the load case: the specimen file it names, and the interaction
+/// pairs of the material library (material::Library::interactions).
+struct InputOverrides {
+  std::vector<std::string> specimen;      ///< "bonds.normal_stiffness=1e10", as --set
+  std::vector<std::string> interactions;  ///< "tomato_*.steel.restitution=0.3"
+};
+
 /// Reads, checks and places a load case: every error found before the first step (span longer
 /// than the specimen, a blade outside it, zero speed, an unknown fixture) is an InputError.
-/// `specimen_overrides` ("bonds.normal_stiffness=1e10", as --set) apply to the specimen file the
-/// load case names.
+/// `overrides` apply to the specimen file the load case names and to the interaction pairs.
 LoadCase read_load_case(const config::Document& doc, const material::Library& library,
-                        const std::vector<std::string>& specimen_overrides = {});
+                        const InputOverrides& overrides = {});
 
-/// The prefix of an override that reaches the specimen a load case names.
+/// The prefix of an override that reaches the specimen a load case names (one that reaches
+/// the interaction pairs starts with material::kInteractionsPrefix).
 inline constexpr std::string_view kSpecimenPrefix = "specimen.";
 
-/// Splits --set assignments into those of the load case and those of its specimen (the ones
-/// that start with "specimen.", given without that prefix).
-void split_specimen_overrides(const std::vector<std::string>& all,
-                              std::vector<std::string>& load_case,
-                              std::vector<std::string>& specimen);
+/// Splits --set assignments into those of the load case and those of its specimen and of the
+/// interactions (given without their prefixes).
+void split_overrides(const std::vector<std::string>& all, std::vector<std::string>& load_case,
+                     InputOverrides& others);
 
 /// The specimen's extent and nominal section from its particles.
 Geometry measure(const scene::Scene& scene, double outer_diameter, double wall);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "base/embedded.h"
 #include "config/reader.h"
 
@@ -152,10 +154,71 @@ Material Library::material(const std::string& name, const std::filesystem::path&
   }
 }
 
-std::vector<InteractionPair> Library::interactions(const std::filesystem::path& folder) const {
+bool matches_pattern(std::string_view pattern, std::string_view name) {
+  const std::size_t star = pattern.find('*');
+  if (star == std::string_view::npos) return pattern == name;
+  const std::string_view head = pattern.substr(0, star), rest = pattern.substr(star + 1);
+  if (!name.starts_with(head)) return false;
+  for (std::size_t from = head.size(); from <= name.size(); ++from)
+    if (matches_pattern(rest, name.substr(from))) return true;
+  return false;
+}
+
+namespace {
+
+// "A.B.KEY=VALUE" onto every matching pair of the file, as pairs[i].KEY={value, source}.
+void apply_interaction_override(config::Document& doc, const std::string& assignment) {
+  const std::string shown = std::string(kInteractionsPrefix) + assignment;
+  const base::SourceLocation where{"command line (--set " + shown + ")"};
+  const std::size_t eq = assignment.find('=');
+  const std::string path = assignment.substr(0, eq);
+  const std::size_t dot1 = path.find('.'), dot2 = path.find('.', dot1 + 1);
+  if (eq == std::string::npos || dot1 == std::string::npos || dot2 == std::string::npos ||
+      path.find('.', dot2 + 1) != std::string::npos)
+    throw base::InputError(where, "",
+                           "expected --set interactions.MATERIAL.MATERIAL.KEY=VALUE ('*' in a "
+                           "material name matches any characters)");
+  const std::string a = path.substr(0, dot1), b = path.substr(dot1 + 1, dot2 - dot1 - 1);
+  const std::string key = path.substr(dot2 + 1);
+  if (key != "restitution" && key != "static_friction" && key != "rolling_friction")
+    throw base::InputError(where, key, "expected restitution, static_friction or rolling_friction");
+  std::string value = assignment.substr(eq + 1);
+  std::string source = "set by --set " + shown;
+  std::replace(source.begin(), source.end(), '"', '\'');
+  const YAML::Node pairs = doc.root()["pairs"];
+  int matched = 0;
+  for (std::size_t i = 0; pairs.IsSequence() && i < pairs.size(); ++i) {
+    const YAML::Node m = pairs[i]["materials"];
+    if (!m.IsSequence() || m.size() != 2) continue;
+    const std::string m0 = m[0].as<std::string>(""), m1 = m[1].as<std::string>("");
+    if ((matches_pattern(a, m0) && matches_pattern(b, m1)) ||
+        (matches_pattern(a, m1) && matches_pattern(b, m0))) {
+      doc.apply_override(
+          fmt::format("pairs[{}].{}={{value: {}, source: \"{}\"}}", i, key, value, source), shown);
+      ++matched;
+    }
+  }
+  if (matched == 0)
+    throw base::InputError(
+        where, key,
+        fmt::format("expected a pair of materials matching {} and {} in {}", a, b, doc.name()));
+}
+
+}  // namespace
+
+std::vector<InteractionPair> Library::interactions(
+    const std::filesystem::path& folder, const std::vector<std::string>& overrides) const {
   std::vector<InteractionPair> out;
   auto doc = find("interactions.yaml", folder);
-  if (!doc) return out;
+  if (!doc) {
+    if (!overrides.empty())
+      throw base::InputError(
+          {"command line (--set " + std::string(kInteractionsPrefix) + overrides.front() + ")"}, "",
+          "expected an interactions.yaml to apply it to, found none");
+    return out;
+  }
+  for (const std::string& o : overrides)
+    apply_interaction_override(*doc, o);
   const config::Reader r(*doc, interactions_schema());
   for (const auto& p : r.list("pairs")) {
     const auto names = p.text_list("materials");

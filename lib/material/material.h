@@ -41,6 +41,12 @@ struct InteractionPair {
   double rolling_friction = 0.0;
 };
 
+/// The prefix of an override that reaches the interaction pairs (Library::interactions).
+inline constexpr std::string_view kInteractionsPrefix = "interactions.";
+
+/// Whether a material name matches a pattern in which '*' stands for any run of characters.
+bool matches_pattern(std::string_view pattern, std::string_view name);
+
 const config::Schema& material_schema();
 const config::Schema& interactions_schema();
 
@@ -56,8 +62,13 @@ class Library {
   /// Loads and validates a material; an unknown name is an InputError at `where`.
   Material material(const std::string& name, const std::filesystem::path& folder,
                     const base::SourceLocation& where, const std::string& key) const;
-  /// All interaction pairs of `interactions.yaml`, found the same way.
-  std::vector<InteractionPair> interactions(const std::filesystem::path& folder) const;
+  /// All interaction pairs of `interactions.yaml`, found the same way, with `overrides` applied:
+  /// "A.B.KEY=VALUE" sets KEY (restitution, static_friction, rolling_friction) of every pair
+  /// whose two materials match the patterns A and B, in either order; '*' in a pattern stands
+  /// for any run of characters ("tomato_*.steel.restitution=0.3"). A pattern pair that matches
+  /// no pair, or a value out of range, is an InputError naming the --set.
+  std::vector<InteractionPair> interactions(const std::filesystem::path& folder,
+                                            const std::vector<std::string>& overrides = {}) const;
   /// Names of the built-in materials, sorted.
   static std::vector<std::string> builtin_names();
 

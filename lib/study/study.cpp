@@ -20,13 +20,6 @@
 
 namespace stalk::study {
 
-namespace {
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 /// "5e9 N/m^3" → 5e9 and "N/m^3"; a plain number has no unit.
 bool split_quantity(const std::string& text, double& value, std::string& unit) {
   std::size_t used = 0;
@@ -41,8 +34,15 @@ bool split_quantity(const std::string& text, double& value, std::string& unit) {
   return std::isfinite(value);
 }
 
-std::string value_text(double v, const std::string& unit) {
+std::string quantity_text(double v, const std::string& unit) {
   return unit.empty() ? fmt::format("{:.12g}", v) : fmt::format("{:.12g} {}", v, unit);
+}
+
+namespace {
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 doe::Design make_design(const config::Reader& d, int k) {
@@ -77,6 +77,25 @@ doe::Design make_design(const config::Reader& d, int k) {
 
 }  // namespace
 
+StudyFactor read_factor(const config::Reader& f) {
+  StudyFactor sf;
+  sf.range.name = f.text("key");
+  sf.where = f.location_of("key");
+  std::string unit_high;
+  if (!split_quantity(f.text("low"), sf.range.low, sf.unit))
+    f.fail("low",
+           "expected a number or a quantity such as '5e9 N/m^3', found '" + f.text("low") + "'");
+  if (!split_quantity(f.text("high"), sf.range.high, unit_high))
+    f.fail("high",
+           "expected a number or a quantity such as '5e9 N/m^3', found '" + f.text("high") + "'");
+  if (unit_high != sf.unit)
+    f.fail("high", fmt::format("expected the unit of low ('{}'), found '{}'", sf.unit, unit_high));
+  if (!(sf.range.high > sf.range.low))
+    f.fail("high",
+           fmt::format("expected a value above low ({}): the range is empty", f.text("low")));
+  return sf;
+}
+
 Study read_study(const config::Document& doc) {
   const config::Reader r(doc, study_schema());
   Study s;
@@ -90,22 +109,7 @@ Study read_study(const config::Document& doc) {
   if (s.workers == 0) s.workers = this_rank().size > 1 ? 1 : omp_get_num_procs();
   if (r.has("factors"))
     for (const config::Reader& f : r.list("factors")) {
-      StudyFactor sf;
-      sf.range.name = f.text("key");
-      sf.where = f.location_of("key");
-      std::string unit_high;
-      if (!split_quantity(f.text("low"), sf.range.low, sf.unit))
-        f.fail("low", "expected a number or a quantity such as '5e9 N/m^3', found '" +
-                          f.text("low") + "'");
-      if (!split_quantity(f.text("high"), sf.range.high, unit_high))
-        f.fail("high", "expected a number or a quantity such as '5e9 N/m^3', found '" +
-                           f.text("high") + "'");
-      if (unit_high != sf.unit)
-        f.fail("high",
-               fmt::format("expected the unit of low ('{}'), found '{}'", sf.unit, unit_high));
-      if (!(sf.range.high > sf.range.low))
-        f.fail("high",
-               fmt::format("expected a value above low ({}): the range is empty", f.text("low")));
+      StudyFactor sf = read_factor(f);
       for (const StudyFactor& other : s.factors)
         if (other.range.name == sf.range.name) f.fail("key", "the key is already a factor");
       s.factors.push_back(sf);
@@ -141,19 +145,29 @@ Study read_study(const config::Document& doc) {
     s.replicate_values = rep.text_list("values");
     if (s.replicate_values.empty()) rep.fail("values", "expected at least one value");
   }
+  expand_runs(s);
+  return s;
+}
+
+void expand_runs(Study& s) {
+  s.runs.clear();
   const std::size_t n_rep = std::max<std::size_t>(1, s.replicate_values.size());
+  const int k = static_cast<int>(s.factors.size());
   int index = 0;
   for (int p = 0; p < s.design.n_runs(); ++p)
-    for (const std::string& lc : s.load_cases)
+    for (std::size_t c = 0; c < s.load_cases.size(); ++c)
       for (std::size_t q = 0; q < n_rep; ++q) {
         Run run;
-        run.index = index++, run.point = p, run.load_case = lc;
+        run.index = index++, run.point = p, run.load_case = s.load_cases[c];
         run.overrides = s.common;
+        if (c < s.case_sets.size())
+          run.overrides.insert(run.overrides.end(), s.case_sets[c].begin(), s.case_sets[c].end());
+        run.first_factor = static_cast<int>(run.overrides.size());
         for (int j = 0; j < k; ++j) {
           const auto& f = s.factors[static_cast<std::size_t>(j)];
           const double x = s.design.coded(p, j);
           run.coded.push_back(x), run.actual.push_back(f.range.actual(x));
-          run.overrides.push_back(f.range.name + "=" + value_text(run.actual.back(), f.unit));
+          run.overrides.push_back(f.range.name + "=" + quantity_text(run.actual.back(), f.unit));
         }
         if (!s.replicate_values.empty()) {
           run.replicate = s.replicate_values[q];
@@ -161,7 +175,6 @@ Study read_study(const config::Document& doc) {
         }
         s.runs.push_back(std::move(run));
       }
-  return s;
 }
 
 namespace {
@@ -176,18 +189,24 @@ config::Document load_case_file(const Study& s, const std::string& name) {
 }
 
 loadcase::LoadCase read_run(const Study& s, const Run& run, const material::Library& library) {
-  std::vector<std::string> own, specimen;
-  loadcase::split_specimen_overrides(run.overrides, own, specimen);
+  std::vector<std::string> own;
+  loadcase::InputOverrides others;
+  loadcase::split_overrides(run.overrides, own, others);
   config::Document doc = load_case_file(s, run.load_case);
   for (const std::string& o : own)
     doc.apply_override(o);
-  return loadcase::read_load_case(doc, library, specimen);
+  return loadcase::read_load_case(doc, library, others);
 }
 
 }  // namespace
 
 void check_runs(const Study& s, const material::Library& library) {
-  for (const Run& run : s.runs) {
+  for (const Run& run : s.runs)
+    check_run(s, run, library);
+}
+
+void check_run(const Study& s, const Run& run, const material::Library& library) {
+  {
     try {
       (void)read_run(s, run, library);
     } catch (const base::InputError& e) {
@@ -196,10 +215,13 @@ void check_runs(const Study& s, const material::Library& library) {
       base::SourceLocation where = e.where();
       const std::string origin = e.where().str();
       for (std::size_t j = 0; j < s.factors.size(); ++j) {
-        std::string o = run.overrides[s.common.size() + j];
-        if (o.starts_with(loadcase::kSpecimenPrefix))
-          o = o.substr(loadcase::kSpecimenPrefix.size());
-        if (origin.find("(--set " + o + ")") != std::string::npos) where = s.factors[j].where;
+        const std::string& o = run.overrides[static_cast<std::size_t>(run.first_factor) + j];
+        const std::string bare = o.starts_with(loadcase::kSpecimenPrefix)
+                                     ? o.substr(loadcase::kSpecimenPrefix.size())
+                                     : o;
+        if (origin.find("(--set " + o + ")") != std::string::npos ||
+            origin.find("(--set " + bare + ")") != std::string::npos)
+          where = s.factors[j].where;
       }
       throw base::InputError(where, e.key(),
                              fmt::format("{} (run {} of the study, load case {}; nothing was run)",
@@ -321,8 +343,9 @@ double wall_seconds(const nlohmann::json& summary) {
   return summary.is_object() ? summary.value("wall_seconds", 0.0) : 0.0;
 }
 
-/// The scalar derived results of a summary as (column, value), flattened one level deep.
-std::vector<std::pair<std::string, double>> derived_columns(const nlohmann::json& summary) {
+}  // namespace
+
+std::vector<std::pair<std::string, double>> flat_results(const nlohmann::json& summary) {
   std::vector<std::pair<std::string, double>> out;
   if (!summary.is_object() || !summary.contains("derived")) return out;
   for (const auto& [key, v] : summary["derived"].items()) {
@@ -336,8 +359,6 @@ std::vector<std::pair<std::string, double>> derived_columns(const nlohmann::json
   return out;
 }
 
-}  // namespace
-
 nlohmann::json results_json(const Study& s, const std::vector<RunRecord>& records) {
   nlohmann::json runs = nlohmann::json::array();
   for (const RunRecord& rec : records) {
@@ -345,7 +366,7 @@ nlohmann::json results_json(const Study& s, const std::vector<RunRecord>& record
     nlohmann::json j = run_json(run);
     j["status"] = rec.status, j["error"] = rec.error, j["reused"] = rec.reused;
     nlohmann::json d = nlohmann::json::object();
-    for (const auto& [key, v] : derived_columns(rec.summary))
+    for (const auto& [key, v] : flat_results(rec.summary))
       d[key] = v;
     j["derived"] = d;
     j["wall_seconds"] = wall_seconds(rec.summary);
@@ -364,7 +385,7 @@ std::string results_csv(const Study& s, const std::vector<RunRecord>& records) {
   // Columns: the run, its factors (actual, then coded), then every derived result any run has.
   std::vector<std::string> derived;
   for (const RunRecord& rec : records)
-    for (const auto& [key, v] : derived_columns(rec.summary))
+    for (const auto& [key, v] : flat_results(rec.summary))
       if (std::find(derived.begin(), derived.end(), key) == derived.end()) derived.push_back(key);
   std::string out = "run,point,load_case,replicate,status";
   for (const StudyFactor& f : s.factors)
@@ -382,7 +403,7 @@ std::string results_csv(const Study& s, const std::vector<RunRecord>& records) {
       out += fmt::format(",{:.12g}", v);
     for (const double v : run.coded)
       out += fmt::format(",{:.12g}", v);
-    const auto cols = derived_columns(rec.summary);
+    const auto cols = flat_results(rec.summary);
     for (const std::string& d : derived) {
       const auto at =
           std::find_if(cols.begin(), cols.end(), [&](const auto& c) { return c.first == d; });

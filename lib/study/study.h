@@ -31,6 +31,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config/document.h"
+#include "config/reader.h"
 #include "doe/designs.h"
 #include "doe/factor.h"
 #include "material/material.h"
@@ -50,6 +51,7 @@ struct Run {
   std::vector<double> coded, actual;   ///< per factor
   std::string replicate;               ///< the replicate's value ("" without replicates)
   std::vector<std::string> overrides;  ///< every --set of the run, in order
+  int first_factor = 0;                ///< index in `overrides` of the first factor's
 };
 
 struct Study {
@@ -57,6 +59,9 @@ struct Study {
   std::filesystem::path folder;  ///< of the study file (load cases relative to it)
   std::vector<std::string> load_cases;
   std::vector<std::string> common;  ///< `set`
+  /// Overrides of one load case only (parallel to load_cases; may be empty): after `common`,
+  /// before the factors.
+  std::vector<std::vector<std::string>> case_sets;
   std::vector<StudyFactor> factors;
   doe::Design design;
   std::string replicate_key;
@@ -65,8 +70,24 @@ struct Study {
   std::vector<Run> runs;
 };
 
+/// "5e9 N/m^3" → 5e9 and "N/m^3"; a plain number has no unit. False when no number leads.
+bool split_quantity(const std::string& text, double& value, std::string& unit);
+/// v in the unit, as an override's value: "5e+09 N/m^3", "0.3".
+std::string quantity_text(double v, const std::string& unit);
+
+/// One factor map {key, low, high} of a study (or calibration) file; InputError on an empty
+/// range, a value that is not a quantity, or units that differ.
+StudyFactor read_factor(const config::Reader& f);
+
 /// Reads a study and expands its runs; InputError on bad input (unknown key, empty range, ...).
 Study read_study(const config::Document& doc);
+
+/// Fills `runs` from the design, factors, load cases and replicates (read_study calls it; a
+/// study built in code calls it after setting those).
+void expand_runs(Study& s);
+
+/// Reads the load case of one run with its overrides (nothing runs); InputError as check_runs.
+void check_run(const Study& s, const Run& run, const material::Library& library);
 
 /// Reads the load case of every run with its overrides (nothing runs): an unknown key path or a
 /// value outside a key's range is an InputError naming the run, before any run starts.
@@ -91,6 +112,10 @@ struct StudyControl {
 /// alone writes the table (the other ranks return only their own records).
 std::vector<RunRecord> run_study(const Study& s, const material::Library& library,
                                  const std::filesystem::path& out, const StudyControl& control);
+
+/// The scalar derived results of a run's summary as (column, value), flattened one level deep:
+/// "peak_force", "initial_stiffness" (its slope), "bend.youngs_modulus", "shear.strength".
+std::vector<std::pair<std::string, double>> flat_results(const nlohmann::json& summary);
 
 /// The table of a study's records: one row per run, factors and derived results as columns.
 std::string results_csv(const Study& s, const std::vector<RunRecord>& records);

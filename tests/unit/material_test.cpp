@@ -106,3 +106,38 @@ TEST_CASE("a specimen without bonds says so", "[material]") {
   REQUIRE(s.spec.warnings.size() == 1);
   CHECK_THAT(s.spec.warnings[0], Catch::Contains("warning: the specimen has no bonds"));
 }
+
+TEST_CASE("interaction overrides reach every pair their patterns match", "[material]") {
+  const material::Library library;
+  CHECK(material::matches_pattern("tomato_*", "tomato_core"));
+  CHECK(material::matches_pattern("*", "steel"));
+  CHECK(material::matches_pattern("t*_b*t", "tomato_bast"));
+  CHECK_FALSE(material::matches_pattern("tomato_*", "steel"));
+  CHECK_FALSE(material::matches_pattern("tomato", "tomato_core"));
+  const auto pairs = library.interactions(
+      {}, {"steel.tomato_*.restitution=0.45", "tomato_*.tomato_*.static_friction=0.2"});
+  int steel = 0, tissue = 0;
+  for (const auto& p : pairs) {
+    const bool with_steel = p.materials[0] == "steel" || p.materials[1] == "steel";
+    if (with_steel) {
+      ++steel;
+      CHECK(p.restitution == 0.45);
+      CHECK(p.static_friction == 0.5);  // untouched
+    } else {
+      ++tissue;
+      CHECK(p.static_friction == 0.2);
+      CHECK(p.restitution == 0.3);
+    }
+  }
+  CHECK(steel == 3);
+  CHECK(tissue == 6);
+  CHECK_THROWS_WITH(library.interactions({}, {"tomato_*.steel.restitution=1.5"}),
+                    Catch::Contains("--set interactions.tomato_*.steel.restitution=1.5") &&
+                        Catch::Contains("(0, 1]"));
+  CHECK_THROWS_WITH(library.interactions({}, {"wood.steel.restitution=0.5"}),
+                    Catch::Contains("expected a pair of materials matching wood and steel"));
+  CHECK_THROWS_WITH(library.interactions({}, {"steel.steel.stiffness=5"}),
+                    Catch::Contains("expected restitution, static_friction or rolling_friction"));
+  CHECK_THROWS_WITH(library.interactions({}, {"steel.restitution=5"}),
+                    Catch::Contains("interactions.MATERIAL.MATERIAL.KEY=VALUE"));
+}
