@@ -11,5 +11,6 @@ void add_list_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_test_commands(CLI::App& app);
 void add_study_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 
 }  // namespace stalk::apps

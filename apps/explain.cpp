@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "apps/commands.h"
+#include "calibrate/calibration_schema.h"
 #include "config/schema.h"
 #include "loadcase/load_case.h"
 #include "material/material.h"
@@ -52,7 +53,10 @@ void run_explain(const ExplainOptions& o) {
               << config::markdown_reference(loadcase::load_case_schema(),
                                             "Load-case files (stalk shear|bend|tension|compress)")
               << "\n"
-              << config::markdown_reference(study::study_schema(), "Study files (stalk study)");
+              << config::markdown_reference(study::study_schema(), "Study files (stalk study)")
+              << "\n"
+              << config::markdown_reference(calibrate::calibration_schema(),
+                                            "Calibration files (stalk calibrate)");
     return;
   }
   if (o.key.empty()) {
@@ -61,6 +65,7 @@ void run_explain(const ExplainOptions& o) {
               << "\nscene keys: " << scene::scene_schema().key_list()
               << "\nload-case keys: " << loadcase::load_case_schema().key_list()
               << "\nstudy keys: " << study::study_schema().key_list()
+              << "\ncalibration keys: " << calibrate::calibration_schema().key_list()
               << "\nrun `stalk explain KEY` (e.g. outline.diameter) or `stalk explain "
                  "--markdown`\n";
     return;
@@ -70,10 +75,11 @@ void run_explain(const ExplainOptions& o) {
   if (k == nullptr) k = find_key(scene::scene_schema(), o.key);
   if (k == nullptr) k = find_key(loadcase::load_case_schema(), o.key);
   if (k == nullptr) k = find_key(study::study_schema(), o.key);
+  if (k == nullptr) k = find_key(calibrate::calibration_schema(), o.key);
   if (k == nullptr)
     throw base::InputError({"command line"}, o.key,
-                           "no such key in the specimen, material, scene, load-case or study "
-                           "schema");
+                           "no such key in the specimen, material, scene, load-case, study or "
+                           "calibration schema");
   std::cout << o.key << ": " << k->description << "\n  expected: " << k->expected() << "\n";
   if (k->default_text) std::cout << "  default: " << *k->default_text << "\n";
   if (k->is_required) std::cout << "  required\n";

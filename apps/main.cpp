@@ -33,6 +33,7 @@ int run(int argc, char** argv) {
   apps::add_run_command(app);
   apps::add_test_commands(app);
   apps::add_study_command(app);
+  apps::add_calibrate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,27 +7,18 @@
 // the displacement in mm (the csv holds m) and the force in N. It needs gnuplot 5.4 or newer
 // (`set datafile columnheaders`) with the pngcairo terminal (Debian: gnuplot-nox).
 //
-// gnuplot runs as a child process (posix_spawnp: argv, no shell) in the folder; the folder's
-// name never enters a command line or the script. Titles, labels and file names enter the
-// script as single-quoted gnuplot strings (no escapes are interpreted there, a quote is
-// doubled, control characters become spaces) and are drawn without enhanced-text markup, so
-// no text can run a command. The outputs are atomic: run from here, the script writes
-// <name>.png.tmp<pid> and <name>.svg.tmp<pid>, renamed over the targets only once gnuplot has
-// finished without error. Without gnuplot, or when it fails, the script stays, nothing else is
-// written, and the outcome carries a warning; a missing plot never fails a run.
+// Running gnuplot, and what is written when it cannot run: io/gnuplot.h.
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "io/gnuplot.h"
+
 namespace stalk::loadcase {
 
-struct PlotOutcome {
-  std::filesystem::path script;  ///< the .gp file, always written
-  bool is_drawn = false;         ///< the PNG and the SVG were written
-  std::string warning;           ///< why they were not; empty when drawn
-};
+using io::PlotOutcome;
 
 /// One run: force against displacement, the peak marked, broken bonds on the right axis (when
 /// curve.csv has a broken column) and, for shear, the radial strain δ/b on the top axis.

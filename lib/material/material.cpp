@@ -206,19 +206,26 @@ void apply_interaction_override(config::Document& doc, const std::string& assign
 
 }  // namespace
 
-std::vector<InteractionPair> Library::interactions(
+std::optional<config::Document> Library::interactions_file(
     const std::filesystem::path& folder, const std::vector<std::string>& overrides) const {
-  std::vector<InteractionPair> out;
   auto doc = find("interactions.yaml", folder);
   if (!doc) {
     if (!overrides.empty())
       throw base::InputError(
           {"command line (--set " + std::string(kInteractionsPrefix) + overrides.front() + ")"}, "",
           "expected an interactions.yaml to apply it to, found none");
-    return out;
+    return doc;
   }
   for (const std::string& o : overrides)
     apply_interaction_override(*doc, o);
+  return doc;
+}
+
+std::vector<InteractionPair> Library::interactions(
+    const std::filesystem::path& folder, const std::vector<std::string>& overrides) const {
+  std::vector<InteractionPair> out;
+  const auto doc = interactions_file(folder, overrides);
+  if (!doc) return out;
   const config::Reader r(*doc, interactions_schema());
   for (const auto& p : r.list("pairs")) {
     const auto names = p.text_list("materials");

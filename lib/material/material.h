@@ -69,6 +69,9 @@ class Library {
   /// no pair, or a value out of range, is an InputError naming the --set.
   std::vector<InteractionPair> interactions(const std::filesystem::path& folder,
                                             const std::vector<std::string>& overrides = {}) const;
+  /// The interaction file `interactions` reads, with the overrides applied (none: no file).
+  std::optional<config::Document> interactions_file(
+      const std::filesystem::path& folder, const std::vector<std::string>& overrides = {}) const;
   /// Names of the built-in materials, sorted.
   static std::vector<std::string> builtin_names();
 

@@ -177,7 +177,7 @@ void expand_runs(Study& s) {
       }
 }
 
-namespace {
+namespace {}  // namespace
 
 config::Document load_case_file(const Study& s, const std::string& name) {
   const std::filesystem::path file = s.folder / name;
@@ -188,6 +188,8 @@ config::Document load_case_file(const Study& s, const std::string& name) {
                          "expected a load-case file or a built-in load case, found '" + name + "'");
 }
 
+namespace {}  // namespace
+
 loadcase::LoadCase read_run(const Study& s, const Run& run, const material::Library& library) {
   std::vector<std::string> own;
   loadcase::InputOverrides others;
@@ -197,8 +199,6 @@ loadcase::LoadCase read_run(const Study& s, const Run& run, const material::Libr
     doc.apply_override(o);
   return loadcase::read_load_case(doc, library, others);
 }
-
-}  // namespace
 
 void check_runs(const Study& s, const material::Library& library) {
   for (const Run& run : s.runs)

@@ -34,6 +34,7 @@
 #include "config/reader.h"
 #include "doe/designs.h"
 #include "doe/factor.h"
+#include "loadcase/load_case.h"
 #include "material/material.h"
 
 namespace stalk::study {
@@ -85,6 +86,12 @@ Study read_study(const config::Document& doc);
 /// Fills `runs` from the design, factors, load cases and replicates (read_study calls it; a
 /// study built in code calls it after setting those).
 void expand_runs(Study& s);
+
+/// A load case the study names: a file relative to the study's folder, or a built-in one.
+config::Document load_case_file(const Study& s, const std::string& name);
+
+/// The load case of one run with its overrides applied, read and placed (nothing runs).
+loadcase::LoadCase read_run(const Study& s, const Run& run, const material::Library& library);
 
 /// Reads the load case of one run with its overrides (nothing runs); InputError as check_runs.
 void check_run(const Study& s, const Run& run, const material::Library& library);
