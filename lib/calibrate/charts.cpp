@@ -83,6 +83,7 @@ io::PlotOutcome draw_surface(const fs::path& folder, const SurfaceChart& c) {
   s += titles(c.title, c.x_label, c.y_label);
   s += fmt::format(
       "set pm3d map\n"
+      "set autoscale fix\n"
       "set palette rgbformulae 33,13,10\n"
       "set cblabel {}\n"
       "set key outside bottom center horizontal\n"
