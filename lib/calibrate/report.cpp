@@ -54,7 +54,7 @@ std::string points_table(const Calibration& cal, const StageResult& st, int high
     s += " " + cal.factors[static_cast<std::size_t>(j)].label + " |";
   for (const auto& r : cal.responses)
     s += " " + r.label + " |";
-  s += " J | status |\n|---|";
+  s += " objective | status |\n|---|";
   for (std::size_t k = 0; k < st.factors.size() + cal.responses.size() + 2; ++k)
     s += "---|";
   s += "\n";
@@ -77,12 +77,17 @@ std::string points_table(const Calibration& cal, const StageResult& st, int high
   return s;
 }
 
-std::string anova_table(const doe::SurfaceFit& fit) {
+/// The ANOVA of a fit, its term rows named by the factors' names.
+std::string anova_table(const doe::SurfaceFit& fit, const std::vector<std::string>& names) {
   std::string s =
       "| source | sum of squares | df | mean square | F | p |\n|---|---|---|---|---|---|\n";
-  for (const auto& row : fit.anova)
-    s += fmt::format("| {} | {} | {} | {} | {} | {} |\n", row.source, g(row.sum_of_squares, 5),
+  for (const auto& row : fit.anova) {
+    std::string source = row.source;
+    for (const auto& t : fit.terms)
+      if (t.degree() > 0 && doe::term_name(t) == row.source) source = doe::term_name(t, names);
+    s += fmt::format("| {} | {} | {} | {} | {} | {} |\n", source, g(row.sum_of_squares, 5),
                      g(row.df, 3), g(row.mean_square, 5), g(row.f, 5), p_text(row.p));
+  }
   return s;
 }
 
@@ -337,6 +342,7 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
                       g(res.optimum.predicted[r], 6), g(res.confirmed[r], 6),
                       pct(relative_error(resp, res.confirmed[r])));
   }
+  md += "\nThe objective is J = Σ w ((y − t)/t)² over the targets (theory §22).\n";
   md += "\n| factor | key | calibrated value | how |\n|---|---|---|---|\n";
   for (std::size_t j = 0; j < cal.factors.size(); ++j) {
     const auto at = std::find(res.kept.begin(), res.kept.end(), static_cast<int>(j));
@@ -420,7 +426,7 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
     for (int i = 0; i < k; ++i)
       md += fmt::format("{}{} {:+.4g}", i ? ", " : "", kept_names[static_cast<std::size_t>(i)],
                         res.direction(i) / res.direction.cwiseAbs().maxCoeff());
-    md += fmt::format(". Best point: step {} (J = {}).\n\n", res.best_step,
+    md += fmt::format(". Best point: step {} (objective {}).\n\n", res.best_step,
                       g(res.ascent.objective[static_cast<std::size_t>(res.best_step)], 4));
     md += points_table(cal, res.ascent, res.best_step) + "\n";
     md += "| step |";
@@ -462,12 +468,7 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
     const doe::SurfaceFit& fit = res.ccd_fits[r];
     const std::string label = cal.responses[r].label;
     md += fmt::format("### Quadratic model of {}\n\n", label);
-    // ANOVA rows name terms by letter; say which factor each letter is.
-    md += "Letters: ";
-    for (int i = 0; i < k; ++i)
-      md += fmt::format("{}{} = {}", i ? ", " : "", doe::factor_letter(i),
-                        kept_names[static_cast<std::size_t>(i)]);
-    md += ".\n\n" + anova_table(fit) + "\n" + fit_statistics(fit) + "\n";
+    md += anova_table(fit, kept_names) + "\n" + fit_statistics(fit) + "\n";
     md += "Coded: `" + doe::equation_text(fit.terms, fit.coefficients, kept_names, label) + "`\n\n";
     try {
       const Eigen::VectorXd a =
@@ -552,14 +553,14 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
 
   // 4. Optimum and confirmation.
   md += fmt::format(
-      "## 4. Optimum and confirmation\n\nOptimum of J on the quadratic models "
+      "## 4. Optimum and confirmation\n\nOptimum of the objective on the quadratic models "
       "within {} (coded): ",
       cal.stages.axial_region ? "±α" : "the cube ±1");
   for (int i = 0; i < k; ++i)
     md += fmt::format("{}{} = {:+.4f}", i ? ", " : "", kept_names[static_cast<std::size_t>(i)],
                       res.optimum.coded(i));
   md += fmt::format(
-      " (J = {} predicted). The confirmation ran {} replicate{} of every load case "
+      " (objective {} predicted). The confirmation ran {} replicate{} of every load case "
       "there.\n\n",
       g(res.optimum.objective, 4), std::max<std::size_t>(1, cal.replicate_values.size()),
       cal.replicate_values.size() > 1 ? "s" : "");

@@ -285,6 +285,10 @@ std::vector<RunRecord> run_study(const Study& s, const material::Library& librar
             loadcase::LoadCase lc = read_run(s, run, library);
             lc.scene.settings.n_threads = 1;
             std::filesystem::create_directories(dir);
+            // A leftover of another run in this folder must not meet this run's run.json
+            // (a resume would take it for this run's result): remove its results first.
+            for (const char* stale : {"summary.json", "curve.csv"})
+              std::filesystem::remove(dir / stale);
             io::write_atomic(dir / "run.json", spec.dump(2) + "\n");
             loadcase::RunControl rc;
             rc.frames = false, rc.plot = false, rc.interrupt = control.interrupt;

@@ -36,7 +36,7 @@ factors:
      fixed: 20 MPa}
   - {name: K, key: specimen.bonds.radius, low: 0.8 mm, high: 1.2 mm}
 screening: {runs: 12, centre_points: 1, significance: 0.05, keep_min: 1, keep_max: 3}
-ascent: {step: 0.5, steps: 6}
+ascent: {step: 0.125, steps: 6}
 # The model is deterministic: repeated centre points would give identical forces, so one
 # centre point is run (no pure error, hence no lack-of-fit test).
 ccd: {kind: circumscribed, alpha: rotatable, centre_points: 1}
