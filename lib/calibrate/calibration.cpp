@@ -230,6 +230,8 @@ Calibration read_calibration(const config::Document& doc, const material::Librar
   const config::Reader cc = r.map("ccd");
   st.ccd = read_ccd(cc);
   st.min_half_range = cc.number("min_half_range");
+  st.ccd_rounds = static_cast<int>(cc.integer("rounds"));
+  st.ccd_shrink = cc.number("shrink");
   st.axial_region = r.map("optimise").text("region") == "axial";
   const config::Reader cf = r.map("confirm");
   if (cf.has("replicates")) {

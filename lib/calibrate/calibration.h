@@ -76,6 +76,8 @@ struct Stages {
   int ascent_steps = 6;
   doe::CcdOptions ccd;
   double min_half_range = 0.1;  ///< of the screening half-range, coded
+  int ccd_rounds = 1;           ///< central composite designs in sequence
+  double ccd_shrink = 0.5;      ///< a later round's half-ranges, of the round before
   bool axial_region = false;    ///< optimise within ±α (else the ±1 cube)
 };
 

@@ -103,6 +103,13 @@ struct CalibrationSchemas {
         .doc(
             "The design's ±1 are the best step ± one step of the path, and at least this "
             "fraction of the screening's half-range.");
+    ccd.integer("rounds").at_least(1).at_most(5).fallback("1").doc(
+        "Designs in sequence: each after the first is centred on the optimum before it.");
+    ccd.number("shrink", none)
+        .above(0)
+        .below(1)
+        .fallback("0.5")
+        .doc("A later round's half-ranges, as a fraction of the round before's.");
     optimise.choice("region", {"cube", "axial"})
         .fallback("cube")
         .doc("Search within the factorial cube (±1) or out to the axial points (±α).");

@@ -289,25 +289,38 @@ CalibrationResult run_calibration(const Calibration& cal, const material::Librar
     res.ccd_coding.push_back({f.name, c - h, c + h});
   }
 
-  // 3. Central composite design and its quadratic models.
-  res.ccd.name = "3-ccd";
-  res.ccd.factors = res.kept;
-  res.ccd.study = stage_study(cal, "ccd", res.kept, res.ccd_coding, fixed,
-                              doe::central_composite(k, cal.stages.ccd));
-  run_stage(cal, library, out, control, res.ccd);
-  res.ccd_fits = fit_stage(res.ccd, k, doe::ModelOrder::quadratic, res.notes);
-
-  // 4. The optimum on the surfaces.
-  std::vector<doe::Surface> surfaces;
-  std::vector<double> targets, weights;
-  for (std::size_t r = 0; r < cal.responses.size(); ++r) {
-    surfaces.push_back(doe::Surface::of(res.ccd_fits[r]));
-    targets.push_back(cal.responses[r].target), weights.push_back(cal.responses[r].weight);
+  // 3–4. Central composite designs, each with its quadratic models and their optimum; a
+  // later round is centred on the optimum before it, its half-ranges shrunk.
+  for (int round = 1; round <= cal.stages.ccd_rounds; ++round) {
+    if (round > 1) {
+      res.earlier_rounds.push_back({res.ccd, res.ccd_coding, res.ccd_fits, res.optimum});
+      std::vector<doe::Factor> next;
+      for (int i = 0; i < k; ++i) {
+        const doe::Factor& f = res.ccd_coding[static_cast<std::size_t>(i)];
+        const double c = f.actual(res.optimum.coded(i));
+        const double h = cal.stages.ccd_shrink * f.half_range();
+        next.push_back({f.name, c - h, c + h});
+      }
+      res.ccd_coding = next;
+      res.ccd = StageResult{};
+    }
+    res.ccd.name = round == 1 ? "3-ccd" : fmt::format("3-ccd-round{}", round);
+    res.ccd.factors = res.kept;
+    res.ccd.study = stage_study(cal, "ccd", res.kept, res.ccd_coding, fixed,
+                                doe::central_composite(k, cal.stages.ccd));
+    run_stage(cal, library, out, control, res.ccd);
+    res.ccd_fits = fit_stage(res.ccd, k, doe::ModelOrder::quadratic, res.notes);
+    std::vector<doe::Surface> surfaces;
+    std::vector<double> targets, weights;
+    for (std::size_t r = 0; r < cal.responses.size(); ++r) {
+      surfaces.push_back(doe::Surface::of(res.ccd_fits[r]));
+      targets.push_back(cal.responses[r].target), weights.push_back(cal.responses[r].weight);
+    }
+    const double reach = cal.stages.axial_region ? res.ccd.study.design.alpha : 1.0;
+    res.optimum =
+        doe::optimise_targets(surfaces, targets, weights, Eigen::VectorXd::Constant(k, -reach),
+                              Eigen::VectorXd::Constant(k, reach));
   }
-  const double reach = cal.stages.axial_region ? res.ccd.study.design.alpha : 1.0;
-  res.optimum =
-      doe::optimise_targets(surfaces, targets, weights, Eigen::VectorXd::Constant(k, -reach),
-                            Eigen::VectorXd::Constant(k, reach));
   res.parameters = fixed;
   for (int i = 0; i < k; ++i)
     res.parameters[static_cast<std::size_t>(res.kept[static_cast<std::size_t>(i)])] =

@@ -14,6 +14,8 @@
 //                its ±1 at ± one step of the path (at least min_half_range of the screening's
 //                half-range); a quadratic model per response with its ANOVA.
 //   4 optimise   doe::optimise_targets on the quadratic models within the cube (or ±α).
+//                With ccd.rounds = n > 1, stages 3–4 repeat: round r + 1 is centred on round
+//                r's optimum, its half-ranges `shrink` times round r's (3-ccd-round2, ...).
 //   5 confirm    The load cases at the optimum (and its replicates): the simulated errors.
 // Without a screening every factor goes on and the ascent is skipped (it follows the
 // screening's first-order model); without an ascent the design is centred on the screening
@@ -52,6 +54,14 @@ struct StageResult {
   std::filesystem::path run_folder(int point, int load_case) const;
 };
 
+/// One central composite design of the pipeline with its models and their optimum.
+struct CcdRound {
+  StageResult stage;
+  std::vector<doe::Factor> coding;
+  std::vector<doe::SurfaceFit> fits;
+  doe::Optimum optimum;
+};
+
 struct CalibrationResult {
   StageResult screening, ascent, ccd, confirm;
   std::vector<doe::SurfaceFit> screening_fits;  ///< per response, first order
@@ -63,6 +73,7 @@ struct CalibrationResult {
   std::vector<doe::Factor> ccd_coding;    ///< per carried factor, actual units
   std::vector<doe::SurfaceFit> ccd_fits;  ///< per response, quadratic
   doe::Optimum optimum;                   ///< coded in ccd_coding
+  std::vector<CcdRound> earlier_rounds;   ///< the designs before the last (ccd.rounds > 1)
   std::vector<double> parameters;         ///< every factor's calibrated value
   std::vector<double> confirmed;          ///< per response, simulated at the optimum
   std::vector<std::string> notes;         ///< what the pipeline decided and why

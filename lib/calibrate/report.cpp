@@ -310,6 +310,20 @@ nlohmann::json calibration_json(const Calibration& cal, const CalibrationResult&
   }
   ccd["fits"] = fits;
   j["ccd"] = ccd;
+  json earlier = json::array();
+  for (const CcdRound& round : res.earlier_rounds) {
+    json e = stage(round.stage);
+    json c = json::array();
+    for (const auto& f : round.coding)
+      c.push_back({{"key", f.name}, {"low", f.low}, {"high", f.high}});
+    e["coding"] = c;
+    e["optimum"] = {{"coded", std::vector<double>(round.optimum.coded.data(),
+                                                  round.optimum.coded.data() +
+                                                      round.optimum.coded.size())},
+                    {"predicted", round.optimum.predicted}};
+    earlier.push_back(e);
+  }
+  j["ccd_earlier_rounds"] = earlier;
   j["optimum"] = {
       {"coded", std::vector<double>(res.optimum.coded.data(),
                                     res.optimum.coded.data() + res.optimum.coded.size())},
@@ -447,10 +461,38 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
     md += "\n";
   }
 
-  // 3. CCD.
+  // 3. CCD: the earlier rounds in brief, then the last in full.
+  const int n_rounds = static_cast<int>(res.earlier_rounds.size()) + 1;
+  for (std::size_t e = 0; e < res.earlier_rounds.size(); ++e) {
+    const CcdRound& round = res.earlier_rounds[e];
+    md += fmt::format("## 3. Central composite design, round {} of {}: {} points\n\n", e + 1,
+                      n_rounds, round.stage.n_points());
+    md += "| factor | −1 | 0 | +1 | optimum |\n|---|---|---|---|---|\n";
+    for (int i = 0; i < k; ++i) {
+      const auto& c = round.coding[static_cast<std::size_t>(i)];
+      const auto& f = cal.factors[static_cast<std::size_t>(res.kept[static_cast<std::size_t>(i)])];
+      md += fmt::format("| {} | {} | {} | {} | {} |\n", f.label, value_of(f, c.low),
+                        value_of(f, c.centre()), value_of(f, c.high),
+                        value_of(f, c.actual(round.optimum.coded(i))));
+    }
+    md += "\n" + points_table(cal, round.stage) + "\n";
+    for (std::size_t r = 0; r < round.fits.size(); ++r)
+      md += fmt::format("- {}: quadratic model R² = {}, adjusted {}, predicted {}; {} at the "
+                        "optimum\n",
+                        cal.responses[r].label, g(round.fits[r].r2, 4),
+                        g(round.fits[r].adjusted_r2, 4), g(round.fits[r].predicted_r2, 4),
+                        g(round.optimum.predicted[r], 6));
+    md += fmt::format("\nThe next round is centred on this optimum, its half-ranges {} of "
+                      "these.\n\n",
+                      g(cal.stages.ccd_shrink, 3));
+  }
   const doe::Design& ccd = res.ccd.study.design;
-  md += fmt::format("## 3. Central composite design: {} points, α = {}\n\n{}.\n\n",
-                    res.ccd.n_points(), g(ccd.alpha, 4), ccd.name);
+  md += n_rounds > 1 ? fmt::format("## 3. Central composite design, round {} of {}: {} points, "
+                                   "α = {}\n\n{}.\n\n",
+                                   n_rounds, n_rounds, res.ccd.n_points(), g(ccd.alpha, 4),
+                                   ccd.name)
+                     : fmt::format("## 3. Central composite design: {} points, α = {}\n\n{}.\n\n",
+                                   res.ccd.n_points(), g(ccd.alpha, 4), ccd.name);
   md += "| factor | −α | −1 | 0 | +1 | +α |\n|---|---|---|---|---|---|\n";
   for (int i = 0; i < k; ++i) {
     const auto& c = res.ccd_coding[static_cast<std::size_t>(i)];

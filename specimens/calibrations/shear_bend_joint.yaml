@@ -23,6 +23,8 @@ factors:
   - {name: G, key: specimen.bonds.normal_stiffness, low: 6e9 N/m^3, high: 1.4e10 N/m^3}
   - {name: H, key: specimen.bonds.shear_stiffness, low: 4e9 N/m^3, high: 1.2e10 N/m^3}
   - {name: K, key: specimen.bonds.radius, low: 0.85 mm, high: 1.25 mm}
-# Three factors need no screening; without it the design spans the factors' ranges.
+# Three factors need no screening; without it the design spans the factors' ranges. Over
+# ranges this wide the responses are far from quadratic (the bending modulus quadruples), so
+# a second design, centred on the first one's optimum with half the ranges, refines it.
 screening: {skip: true}
-ccd: {kind: circumscribed, alpha: rotatable, centre_points: 1}
+ccd: {kind: circumscribed, alpha: rotatable, centre_points: 1, rounds: 2, shrink: 0.5}
