@@ -4,14 +4,10 @@
 #include <fstream>
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include "calibrate/charts.h"
 #include "calibrate/targets.h"
-#include "config/reader.h"
 #include "io/atomic_file.h"
-#include "loadcase/load_case.h"
-#include "scene/scene.h"
 
 namespace stalk::calibrate {
 namespace {
@@ -114,16 +110,9 @@ std::vector<std::pair<std::string, double>> influence(const doe::SurfaceFit& fit
   return out;
 }
 
-std::string stem_of(const std::string& name) {
-  std::string s = fs::path(name).stem().string();
-  for (char& ch : s)
-    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
-  return s.empty() ? "case" : s;
-}
-
 std::string response_stem(const Calibration& cal, std::size_t r) {
   const Response& resp = cal.responses[r];
-  std::string s = stem_of(cal.load_cases[static_cast<std::size_t>(resp.load_case)].name) + "_";
+  std::string s = file_stem(cal.load_cases[static_cast<std::size_t>(resp.load_case)].name) + "_";
   s += resp.result.empty() ? fmt::format("curve{}_station{}", resp.curve + 1, resp.station + 1)
                            : resp.result;
   for (char& ch : s)
@@ -161,7 +150,8 @@ std::vector<fs::path> measured_files(const Calibration& cal, int c, const fs::pa
   const auto& lt = cal.load_cases[static_cast<std::size_t>(c)];
   for (std::size_t k = 0; k < lt.curves.size(); ++k)
     for (std::size_t r = 0; r < lt.curves[k].force.size(); ++r) {
-      const std::string name = fmt::format("measured_{}_{}_{}.csv", stem_of(lt.name), k + 1, r + 1);
+      const std::string name =
+          fmt::format("measured_{}_{}_{}.csv", file_stem(lt.name), k + 1, r + 1);
       std::string csv = "displacement,force\n";
       for (std::size_t i = 0; i < lt.curves[k].force[r].size(); ++i)
         csv += fmt::format("{:.10g},{:.10g}\n", lt.curves[k].displacement[r][i],
@@ -173,15 +163,6 @@ std::vector<fs::path> measured_files(const Calibration& cal, int c, const fs::pa
 }
 
 }  // namespace
-
-std::vector<std::string> calibrated_assignments(const Calibration& cal,
-                                                const CalibrationResult& res) {
-  std::vector<std::string> out;
-  for (std::size_t j = 0; j < cal.factors.size(); ++j)
-    out.push_back(cal.factors[j].factor.range.name + "=" +
-                  study::quantity_text(res.parameters[j], cal.factors[j].factor.unit));
-  return out;
-}
 
 nlohmann::json calibration_json(const Calibration& cal, const CalibrationResult& res) {
   using nlohmann::json;
@@ -317,10 +298,10 @@ nlohmann::json calibration_json(const Calibration& cal, const CalibrationResult&
     for (const auto& f : round.coding)
       c.push_back({{"key", f.name}, {"low", f.low}, {"high", f.high}});
     e["coding"] = c;
-    e["optimum"] = {{"coded", std::vector<double>(round.optimum.coded.data(),
-                                                  round.optimum.coded.data() +
-                                                      round.optimum.coded.size())},
-                    {"predicted", round.optimum.predicted}};
+    e["optimum"] = {
+        {"coded", std::vector<double>(round.optimum.coded.data(),
+                                      round.optimum.coded.data() + round.optimum.coded.size())},
+        {"predicted", round.optimum.predicted}};
     earlier.push_back(e);
   }
   j["ccd_earlier_rounds"] = earlier;
@@ -477,20 +458,21 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
     }
     md += "\n" + points_table(cal, round.stage) + "\n";
     for (std::size_t r = 0; r < round.fits.size(); ++r)
-      md += fmt::format("- {}: quadratic model R² = {}, adjusted {}, predicted {}; {} at the "
-                        "optimum\n",
-                        cal.responses[r].label, g(round.fits[r].r2, 4),
-                        g(round.fits[r].adjusted_r2, 4), g(round.fits[r].predicted_r2, 4),
-                        g(round.optimum.predicted[r], 6));
-    md += fmt::format("\nThe next round is centred on this optimum, its half-ranges {} of "
-                      "these.\n\n",
-                      g(cal.stages.ccd_shrink, 3));
+      md += fmt::format(
+          "- {}: quadratic model R² = {}, adjusted {}, predicted {}; {} at the "
+          "optimum\n",
+          cal.responses[r].label, g(round.fits[r].r2, 4), g(round.fits[r].adjusted_r2, 4),
+          g(round.fits[r].predicted_r2, 4), g(round.optimum.predicted[r], 6));
+    md += fmt::format(
+        "\nThe next round is centred on this optimum, its half-ranges {} of "
+        "these.\n\n",
+        g(cal.stages.ccd_shrink, 3));
   }
   const doe::Design& ccd = res.ccd.study.design;
-  md += n_rounds > 1 ? fmt::format("## 3. Central composite design, round {} of {}: {} points, "
-                                   "α = {}\n\n{}.\n\n",
-                                   n_rounds, n_rounds, res.ccd.n_points(), g(ccd.alpha, 4),
-                                   ccd.name)
+  md += n_rounds > 1 ? fmt::format(
+                           "## 3. Central composite design, round {} of {}: {} points, "
+                           "α = {}\n\n{}.\n\n",
+                           n_rounds, n_rounds, res.ccd.n_points(), g(ccd.alpha, 4), ccd.name)
                      : fmt::format("## 3. Central composite design: {} points, α = {}\n\n{}.\n\n",
                                    res.ccd.n_points(), g(ccd.alpha, 4), ccd.name);
   md += "| factor | −α | −1 | 0 | +1 | +α |\n|---|---|---|---|---|---|\n";
@@ -555,8 +537,8 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
       for (int b = a + 1; b < k; ++b) {
         SurfaceChart sc;
         sc.name = fmt::format("surface_{}_{}_{}", response_stem(cal, r),
-                              stem_of(kept_names[static_cast<std::size_t>(a)]),
-                              stem_of(kept_names[static_cast<std::size_t>(b)]));
+                              file_stem(kept_names[static_cast<std::size_t>(a)]),
+                              file_stem(kept_names[static_cast<std::size_t>(b)]));
         const auto& fa =
             cal.factors[static_cast<std::size_t>(res.kept[static_cast<std::size_t>(a)])];
         const auto& fb =
@@ -608,7 +590,7 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
       cal.replicate_values.size() > 1 ? "s" : "");
   for (std::size_t c = 0; c < cal.load_cases.size(); ++c) {
     CurveChart cc;
-    cc.name = "curves_" + stem_of(cal.load_cases[c].name);
+    cc.name = "curves_" + file_stem(cal.load_cases[c].name);
     cc.title = cal.load_cases[c].name + ": the confirmation run against the targets";
     cc.simulated.push_back(
         fs::relative(res.confirm.run_folder(0, static_cast<int>(c)) / "curve.csv", figures));
@@ -624,63 +606,6 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
   io::write_atomic(out / "report.md", md);
   io::write_atomic(out / "calibration.json", calibration_json(cal, res).dump(2) + "\n");
   return warnings;
-}
-
-void write_calibrated_files(const Calibration& cal, const CalibrationResult& res,
-                            const material::Library& library, const fs::path& out) {
-  const fs::path dir = out / "calibrated";
-  fs::create_directories(dir);
-  const std::vector<std::string> assignments = calibrated_assignments(cal, res);
-  YAML::Emitter params;
-  params << YAML::Comment(
-      fmt::format("stalk calibrate {}: the calibrated values, as --set assignments", cal.name));
-  params << YAML::BeginMap << YAML::Key << "set" << YAML::Value << YAML::BeginSeq;
-  for (const auto& a : assignments)
-    params << YAML::DoubleQuoted << a;
-  params << YAML::EndSeq << YAML::EndMap;
-  io::write_atomic(dir / "parameters.yaml", std::string(params.c_str()) + "\n");
-  std::vector<std::string> interactions;
-  for (std::size_t c = 0; c < cal.load_cases.size(); ++c) {
-    const auto& lt = cal.load_cases[c];
-    std::vector<std::string> all = lt.set;
-    all.insert(all.end(), assignments.begin(), assignments.end());
-    std::vector<std::string> own;
-    loadcase::InputOverrides others;
-    loadcase::split_overrides(all, own, others);
-    study::Study s;
-    s.folder = cal.folder, s.name = cal.name;
-    config::Document doc = study::load_case_file(s, lt.name);
-    for (const auto& o : own)
-      doc.apply_override(o);
-    const config::Reader r(doc, loadcase::load_case_schema());
-    config::Document specimen = scene::load_specimen(r, doc);
-    for (const auto& o : others.specimen)
-      specimen.apply_override(o);
-    const std::string stem = stem_of(lt.name);
-    YAML::Emitter se;
-    se << YAML::Comment(
-        fmt::format("The specimen of {} with the values of stalk calibrate {} (from {})", lt.name,
-                    cal.name, specimen.name()));
-    se << specimen.root();
-    io::write_atomic(dir / (stem + "_specimen.yaml"), std::string(se.c_str()) + "\n");
-    YAML::Node root = YAML::Clone(doc.root());
-    root["specimen"] = stem + "_specimen.yaml";
-    root["name"] = stem + "_calibrated";
-    YAML::Emitter le;
-    le << YAML::Comment(fmt::format("{} with the values of stalk calibrate {} (from {})", lt.name,
-                                    cal.name, doc.name()));
-    le << root;
-    io::write_atomic(dir / (stem + ".yaml"), std::string(le.c_str()) + "\n");
-    if (!others.interactions.empty()) interactions = others.interactions;
-  }
-  if (!interactions.empty()) {
-    const auto doc = library.interactions_file(cal.folder, interactions);
-    YAML::Emitter ie;
-    ie << YAML::Comment(
-        fmt::format("Interaction pairs with the values of stalk calibrate {}", cal.name));
-    ie << doc->root();
-    io::write_atomic(dir / "interactions.yaml", std::string(ie.c_str()) + "\n");
-  }
 }
 
 }  // namespace stalk::calibrate

@@ -33,6 +33,10 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
 void write_calibrated_files(const Calibration& cal, const CalibrationResult& res,
                             const material::Library& library, const std::filesystem::path& out);
 
+/// A load case's name as a file stem: its file name without folder and extension, characters
+/// other than letters, digits, '-' and '_' as '_' ("shear", "my_bend").
+std::string file_stem(const std::string& name);
+
 /// The calibrated values as --set assignments, one per factor.
 std::vector<std::string> calibrated_assignments(const Calibration& cal,
                                                 const CalibrationResult& res);
