@@ -1,6 +1,8 @@
 #include "calibrate/charts.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -81,19 +83,32 @@ io::PlotOutcome draw_surface(const fs::path& folder, const SurfaceChart& c) {
   io::write_atomic(folder / (c.name + "_points.csv"), points);
   std::string s = head(c.name, "a fitted response surface over two factors");
   s += titles(c.title, c.x_label, c.y_label);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& row : c.z)
+    for (const double v : row)
+      lo = std::min(lo, v), hi = std::max(hi, v);
+  if (!(hi > lo)) hi = lo + 1.0;
+  // The colour range is the surface's (the design points, drawn at z = 0, would widen it).
+  s += fmt::format(
+      "set cbrange [{}:{}]\n"
+      "set ylabel rotate parallel\n"
+      "set lmargin at screen 0.16\n"
+      "set format x '%.4g'\n"
+      "set format y '%.4g'\n",
+      num(lo), num(hi));
   s += fmt::format(
       "set pm3d map\n"
       "set autoscale fix\n"
       "set palette rgbformulae 33,13,10\n"
       "set cblabel {}\n"
-      "set key outside bottom center horizontal\n"
+      "unset key  # the title says what the dots are\n"
       "set label 1 'optimum' at {},{},0 point pointtype 3 pointsize 2 linecolor rgb 'white' "
       "offset 1,1 front textcolor rgb 'white'\n",
       gp_string(c.z_label), num(c.optimum_x), num(c.optimum_y));
   const std::string plot = fmt::format(
       "splot {0} using 1:2:3 with pm3d notitle, \\\n"
       "      {1} using 1:2:(0) with points pointtype 7 pointsize 1.2 linecolor rgb 'black' "
-      "title 'design points'",
+      "notitle",
       gp_data_file(c.name + ".csv"), gp_data_file(c.name + "_points.csv"));
   return io::gnuplot_draw(folder, c.name, s + io::gp_outputs(c.name, plot, 900, 700));
 }

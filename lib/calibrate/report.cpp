@@ -543,7 +543,10 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
             cal.factors[static_cast<std::size_t>(res.kept[static_cast<std::size_t>(a)])];
         const auto& fb =
             cal.factors[static_cast<std::size_t>(res.kept[static_cast<std::size_t>(b)])];
-        sc.title = fmt::format("{} (other factors at the optimum)", label);
+        sc.title = fmt::format(
+            "{}: the quadratic model (other factors at the optimum; dots: design "
+            "points)",
+            label);
         sc.x_label = kept_names[static_cast<std::size_t>(a)] +
                      (fa.factor.unit.empty() ? "" : " (" + fa.factor.unit + ")");
         sc.y_label = kept_names[static_cast<std::size_t>(b)] +
