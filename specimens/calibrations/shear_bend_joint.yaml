@@ -25,6 +25,6 @@ factors:
   - {name: K, key: specimen.bonds.radius, low: 0.85 mm, high: 1.25 mm}
 # Three factors need no screening; without it the design spans the factors' ranges. Over
 # ranges this wide the responses are far from quadratic (the bending modulus quadruples), so
-# a second design, centred on the first one's optimum with half the ranges, refines it.
+# two more designs, each centred on the optimum before it with half its ranges, refine it.
 screening: {skip: true}
-ccd: {kind: circumscribed, alpha: rotatable, centre_points: 1, rounds: 2, shrink: 0.5}
+ccd: {kind: circumscribed, alpha: rotatable, centre_points: 1, rounds: 3, shrink: 0.5}
