@@ -66,7 +66,7 @@ io::PlotOutcome draw_pareto(const fs::path& folder, const ParetoChart& c) {
       "xtic(strcol(\"term\")) with boxes linecolor rgb variable title 'effect (blue +, red -)', "
       "\\\n     tcrit with lines dashtype 2 linewidth 2 linecolor rgb 'black' title {1}",
       gp_data_file(c.name + ".csv"), gp_string(c.line_label));
-  return io::gnuplot_draw(folder, c.name, s + io::gp_outputs(c.name, plot, 900, 600));
+  return io::gnuplot_draw(folder, c.name, s + io::gp_outputs(c.name, plot, 900, 600), c.gnuplot);
 }
 
 io::PlotOutcome draw_surface(const fs::path& folder, const SurfaceChart& c) {
@@ -110,7 +110,7 @@ io::PlotOutcome draw_surface(const fs::path& folder, const SurfaceChart& c) {
       "      {1} using 1:2:(0) with points pointtype 7 pointsize 1.2 linecolor rgb 'black' "
       "notitle",
       gp_data_file(c.name + ".csv"), gp_data_file(c.name + "_points.csv"));
-  return io::gnuplot_draw(folder, c.name, s + io::gp_outputs(c.name, plot, 900, 700));
+  return io::gnuplot_draw(folder, c.name, s + io::gp_outputs(c.name, plot, 900, 700), c.gnuplot);
 }
 
 io::PlotOutcome draw_parity(const fs::path& folder, const ParityChart& c) {
@@ -136,7 +136,7 @@ io::PlotOutcome draw_parity(const fs::path& folder, const ParityChart& c) {
       "     '+' using ({1}):({2}) every ::0::0 with points pointtype 5 pointsize 1.8 "
       "linecolor rgb '#cc3333' title 'confirmation'",
       gp_data_file(c.name + ".csv"), num(c.confirm_simulated), num(c.confirm_predicted));
-  return io::gnuplot_draw(folder, c.name, s + io::gp_outputs(c.name, plot, 750, 700));
+  return io::gnuplot_draw(folder, c.name, s + io::gp_outputs(c.name, plot, 750, 700), c.gnuplot);
 }
 
 io::PlotOutcome draw_curves(const fs::path& folder, const CurveChart& c) {
@@ -160,7 +160,7 @@ io::PlotOutcome draw_curves(const fs::path& folder, const CurveChart& c) {
   std::string plot = "plot ";
   for (std::size_t k = 0; k < elements.size(); ++k)
     plot += (k ? ", \\\n     " : "") + elements[k];
-  return io::gnuplot_draw(folder, c.name, s + io::gp_outputs(c.name, plot));
+  return io::gnuplot_draw(folder, c.name, s + io::gp_outputs(c.name, plot), c.gnuplot);
 }
 
 }  // namespace stalk::calibrate

@@ -17,7 +17,8 @@ struct ParetoChart {
   std::vector<std::string> terms;
   std::vector<double> t;
   double t_critical = 0.0;
-  std::string line_label;  ///< "t(0.975, 3.7) = 3.06"
+  std::string line_label;           ///< "t(0.975, 3.7) = 3.06"
+  std::string gnuplot = "gnuplot";  ///< the program, looked up on PATH
 };
 io::PlotOutcome draw_pareto(const std::filesystem::path& folder, const ParetoChart& c);
 
@@ -28,6 +29,7 @@ struct SurfaceChart {
   std::vector<std::vector<double>> z;    ///< z[i][j] at x[i], y[j]
   std::vector<double> point_x, point_y;  ///< design points
   double optimum_x = 0.0, optimum_y = 0.0;
+  std::string gnuplot = "gnuplot";  ///< the program, looked up on PATH
 };
 io::PlotOutcome draw_surface(const std::filesystem::path& folder, const SurfaceChart& c);
 
@@ -36,6 +38,7 @@ struct ParityChart {
   std::string name, title, unit;
   std::vector<double> simulated, predicted;
   double confirm_simulated = 0.0, confirm_predicted = 0.0;
+  std::string gnuplot = "gnuplot";  ///< the program, looked up on PATH
 };
 io::PlotOutcome draw_parity(const std::filesystem::path& folder, const ParityChart& c);
 
@@ -48,6 +51,7 @@ struct CurveChart {
   std::vector<std::filesystem::path> measured;  ///< relative to the folder
   std::vector<double> target_forces;            ///< N, drawn as lines
   std::vector<std::string> target_labels;
+  std::string gnuplot = "gnuplot";  ///< the program, looked up on PATH
 };
 io::PlotOutcome draw_curves(const std::filesystem::path& folder, const CurveChart& c);
 

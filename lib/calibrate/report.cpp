@@ -201,8 +201,6 @@ nlohmann::json calibration_json(const Calibration& cal, const CalibrationResult&
       json y = json::array();
       for (Eigen::Index r = 0; r < st.y.cols(); ++r)
         y.push_back(std::isfinite(st.y(p, r)) ? json(st.y(p, r)) : json(nullptr));
-      std::vector<double> coded(st.study.design.coded.row(p).data(),
-                                st.study.design.coded.row(p).data() + 0);
       json c = json::array();
       for (Eigen::Index j = 0; j < st.study.design.coded.cols(); ++j)
         c.push_back(st.study.design.coded(p, j));
@@ -317,7 +315,6 @@ nlohmann::json calibration_json(const Calibration& cal, const CalibrationResult&
 
 std::vector<std::string> write_report(const Calibration& cal, const CalibrationResult& res,
                                       const fs::path& out, const std::string& gnuplot) {
-  (void)gnuplot;
   std::vector<std::string> warnings;
   const fs::path figures = out / "figures";
   fs::create_directories(figures);
@@ -387,6 +384,7 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
       chart.name = "pareto_" + response_stem(cal, r);
       chart.title = "Screening: standardised effects on " + cal.responses[r].label;
       chart.t_critical = sc.t_critical;
+      chart.gnuplot = gnuplot;
       chart.line_label = fmt::format("|t| = {:.3g} (α = {:.3g})", sc.t_critical, sc.alpha);
       int rank = 1;
       for (const doe::Effect& e : sc.effects) {
@@ -523,6 +521,7 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
     parity.name = "parity_" + response_stem(cal, r);
     parity.title = "Central composite design: " + label;
     parity.unit = cal.responses[r].unit;
+    parity.gnuplot = gnuplot;
     for (int p = 0; p < res.ccd.n_points(); ++p)
       if (std::isfinite(res.ccd.y(p, static_cast<Eigen::Index>(r)))) {
         parity.simulated.push_back(res.ccd.y(p, static_cast<Eigen::Index>(r)));
@@ -552,6 +551,7 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
         sc.y_label = kept_names[static_cast<std::size_t>(b)] +
                      (fb.factor.unit.empty() ? "" : " (" + fb.factor.unit + ")");
         sc.z_label = label + " (" + cal.responses[r].unit + ")";
+        sc.gnuplot = gnuplot;
         const auto& ca = res.ccd_coding[static_cast<std::size_t>(a)];
         const auto& cb = res.ccd_coding[static_cast<std::size_t>(b)];
         const int n = 41;
@@ -598,6 +598,7 @@ std::vector<std::string> write_report(const Calibration& cal, const CalibrationR
     cc.simulated.push_back(
         fs::relative(res.confirm.run_folder(0, static_cast<int>(c)) / "curve.csv", figures));
     cc.simulated_labels.push_back("calibrated model");
+    cc.gnuplot = gnuplot;
     cc.measured = measured_files(cal, static_cast<int>(c), figures);
     for (const auto& resp : cal.responses)
       if (resp.load_case == static_cast<int>(c) && resp.result.ends_with("force"))
