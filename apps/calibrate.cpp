@@ -2,7 +2,6 @@
 // composite design, optimum and confirmation (lib/calibrate/pipeline.h), a report and the
 // calibrated parameter files; an interrupted calibration resumes where it stopped.
 #include <atomic>
-#include <csignal>
 #include <iostream>
 #include <stdexcept>
 
@@ -18,13 +17,6 @@
 
 namespace stalk::apps {
 namespace {
-
-std::atomic<bool> g_calibrate_interrupt{false};
-
-extern "C" void on_calibrate_interrupt(int) {
-  g_calibrate_interrupt.store(true);
-  std::signal(SIGINT, SIG_DFL);
-}
 
 struct CalibrateOptions {
   InputOptions input;
@@ -52,7 +44,7 @@ void run_calibrate_command(CalibrateOptions& o) {
   std::cout << fmt::format("calibration {}: {} factors, {} responses, into {}\n", cal.name,
                            cal.factors.size(), cal.responses.size(), out.string());
   calibrate::CalibrationControl control;
-  control.interrupt = &g_calibrate_interrupt;
+  control.interrupt = &interrupt_flag();
   const bool quiet = o.quiet;
   control.on_stage = [](const std::string& stage, int runs) {
     std::cout << fmt::format("{}: {} runs\n", stage, runs) << std::flush;
@@ -64,9 +56,9 @@ void run_calibrate_command(CalibrateOptions& o) {
                              r.error.empty() ? "" : ": " + r.error)
               << std::flush;
   };
-  std::signal(SIGINT, on_calibrate_interrupt);
+  catch_interrupt();
   const calibrate::CalibrationResult res = calibrate::run_calibration(cal, library, out, control);
-  std::signal(SIGINT, SIG_DFL);
+  release_interrupt();
   for (const std::string& w : calibrate::write_report(cal, res, out))
     std::cerr << "warning: " << w << "\n";
   calibrate::write_calibrated_files(cal, res, library, out);

@@ -1,5 +1,7 @@
 #include "apps/inputs.h"
 
+#include <csignal>
+
 namespace stalk::apps {
 
 void add_input_options(CLI::App& cmd, InputOptions& options) {
@@ -28,6 +30,29 @@ material::Library make_library(const InputOptions& options) {
     folders.emplace_back(f);
   }
   return material::Library(std::move(folders));
+}
+
+namespace {
+
+std::atomic<bool> g_interrupt{false};
+
+extern "C" void on_interrupt(int) {
+  g_interrupt.store(true);
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+}
+
+}  // namespace
+
+const std::atomic<bool>& interrupt_flag() {
+  return g_interrupt;
+}
+
+void catch_interrupt() {
+  std::signal(SIGINT, on_interrupt);
+}
+
+void release_interrupt() {
+  std::signal(SIGINT, SIG_DFL);
 }
 
 }  // namespace stalk::apps

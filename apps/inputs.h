@@ -2,6 +2,7 @@
 // and the material search path.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -29,5 +30,12 @@ void add_input_options(CLI::App& cmd, InputOptions& options);
 config::Document load_input(const InputOptions& options, const char* default_path);
 
 material::Library make_library(const InputOptions& options);
+
+/// Ctrl-C for a long command: after catch_interrupt() the first SIGINT sets the flag (the
+/// command stops cleanly, its files complete) and a second one ends the process at once;
+/// release_interrupt() restores the default.
+const std::atomic<bool>& interrupt_flag();
+void catch_interrupt();
+void release_interrupt();
 
 }  // namespace stalk::apps

@@ -5,7 +5,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <iostream>
 #include <stdexcept>
 
@@ -21,13 +20,6 @@
 
 namespace stalk::apps {
 namespace {
-
-std::atomic<bool> g_interrupt{false};
-
-extern "C" void on_interrupt(int) {
-  g_interrupt.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
-}
 
 struct TestOptions {
   InputOptions input;
@@ -116,10 +108,10 @@ void run_test(TestOptions& o, const loadcase::TestKind& kind) {
                            "expected a folder for the output, found a file");
 
   loadcase::RunControl control;
-  control.interrupt = &g_interrupt;
+  control.interrupt = &interrupt_flag();
   control.frames = !o.no_frames;
   if (!o.quiet) control.progress = progress_line(lc);
-  std::signal(SIGINT, on_interrupt);
+  catch_interrupt();
   const bool tty = static_cast<bool>(control.progress);
   if (o.rate_study) {
     const loadcase::RateStudy s = loadcase::run_rate_study(lc, out, control);
@@ -141,7 +133,7 @@ void run_test(TestOptions& o, const loadcase::TestKind& kind) {
     if (tty) std::cerr << "\n";
     print_result(r, out, control.frames);
   }
-  if (g_interrupt.load())
+  if (interrupt_flag().load())
     throw std::runtime_error("interrupted: the run folder's files are complete up to the stop");
 }
 

@@ -1,7 +1,6 @@
 // stalk study STUDY.yaml [--out DIR] [--workers N]: many load-test runs (lib/study/study.h) in
 // parallel, into one table; an interrupted study resumes where it stopped when run again.
 #include <atomic>
-#include <csignal>
 #include <iostream>
 #include <stdexcept>
 
@@ -15,13 +14,6 @@
 
 namespace stalk::apps {
 namespace {
-
-std::atomic<bool> g_study_interrupt{false};
-
-extern "C" void on_study_interrupt(int) {
-  g_study_interrupt.store(true);
-  std::signal(SIGINT, SIG_DFL);
-}
 
 struct StudyOptions {
   InputOptions input;
@@ -71,9 +63,9 @@ void run_study_command(StudyOptions& o) {
         "{}\n",
         s.name, s.runs.size(), s.design.n_runs(), s.load_cases.size(),
         std::max<std::size_t>(1, s.replicate_values.size()), me.size, s.workers, out.string());
-  std::signal(SIGINT, on_study_interrupt);
+  catch_interrupt();
   study::StudyControl control;
-  control.interrupt = &g_study_interrupt;
+  control.interrupt = &interrupt_flag();
   const bool quiet = o.quiet;
   control.on_run = [quiet](const study::RunRecord& r, int done, int total) {
     if (quiet) return;
@@ -82,7 +74,7 @@ void run_study_command(StudyOptions& o) {
                              r.error.empty() ? ": " + headline(r.summary) : ": " + r.error);
   };
   const auto records = study::run_study(s, library, out, control);
-  std::signal(SIGINT, SIG_DFL);
+  release_interrupt();
   if (me.rank != 0) return;
   int finished = 0, reused = 0, bad = 0, stopped = 0;
   for (const auto& r : records) {

@@ -135,19 +135,6 @@ void read_target(Calibration& cal, int c, const config::Reader& t, const loadcas
   lt.curves.push_back(std::move(curve));
 }
 
-doe::CcdOptions read_ccd(const config::Reader& c) {
-  doe::CcdOptions o;
-  const std::string kind = c.text("kind"), alpha = c.text("alpha");
-  o.kind = kind == "inscribed"      ? doe::CcdKind::inscribed
-           : kind == "face_centred" ? doe::CcdKind::face_centred
-                                    : doe::CcdKind::circumscribed;
-  o.alpha_rule = alpha == "spherical" ? doe::AlphaRule::spherical
-                 : alpha == "face"    ? doe::AlphaRule::face
-                                      : doe::AlphaRule::rotatable;
-  o.n_centre = static_cast<int>(c.integer("centre_points"));
-  return o;
-}
-
 }  // namespace
 
 Calibration read_calibration(const config::Document& doc, const material::Library& library) {
@@ -228,7 +215,7 @@ Calibration read_calibration(const config::Document& doc, const material::Librar
   st.ascent_step = as.number("step");
   st.ascent_steps = static_cast<int>(as.integer("steps"));
   const config::Reader cc = r.map("ccd");
-  st.ccd = read_ccd(cc);
+  st.ccd = study::read_ccd_options(cc);
   st.min_half_range = cc.number("min_half_range");
   st.ccd_rounds = static_cast<int>(cc.integer("rounds"));
   st.ccd_shrink = cc.number("shrink");

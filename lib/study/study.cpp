@@ -38,6 +38,19 @@ std::string quantity_text(double v, const std::string& unit) {
   return unit.empty() ? fmt::format("{:.12g}", v) : fmt::format("{:.12g} {}", v, unit);
 }
 
+doe::CcdOptions read_ccd_options(const config::Reader& d) {
+  doe::CcdOptions o;
+  const std::string kind = d.text("kind"), alpha = d.text("alpha");
+  o.kind = kind == "inscribed"      ? doe::CcdKind::inscribed
+           : kind == "face_centred" ? doe::CcdKind::face_centred
+                                    : doe::CcdKind::circumscribed;
+  o.alpha_rule = alpha == "spherical" ? doe::AlphaRule::spherical
+                 : alpha == "face"    ? doe::AlphaRule::face
+                                      : doe::AlphaRule::rotatable;
+  o.n_centre = static_cast<int>(d.integer("centre_points"));
+  return o;
+}
+
 namespace {
 
 std::string read_text(const std::filesystem::path& path) {
@@ -57,15 +70,7 @@ doe::Design make_design(const config::Reader& d, int k) {
     if (type == "box_behnken")
       return doe::box_behnken(k, static_cast<int>(d.integer("centre_points")));
     if (type == "central_composite") {
-      doe::CcdOptions o;
-      const std::string kind = d.text("kind"), alpha = d.text("alpha");
-      o.kind = kind == "inscribed"      ? doe::CcdKind::inscribed
-               : kind == "face_centred" ? doe::CcdKind::face_centred
-                                        : doe::CcdKind::circumscribed;
-      o.alpha_rule = alpha == "spherical" ? doe::AlphaRule::spherical
-                     : alpha == "face"    ? doe::AlphaRule::face
-                                          : doe::AlphaRule::rotatable;
-      o.n_centre = static_cast<int>(d.integer("centre_points"));
+      doe::CcdOptions o = read_ccd_options(d);
       o.generators = d.text_list("generators");
       return doe::central_composite(k, o);
     }

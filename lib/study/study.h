@@ -76,6 +76,10 @@ bool split_quantity(const std::string& text, double& value, std::string& unit);
 /// v in the unit, as an override's value: "5e+09 N/m^3", "0.3".
 std::string quantity_text(double v, const std::string& unit);
 
+/// A central composite design's `kind`, `alpha` and `centre_points` keys (of a study's
+/// design or a calibration's ccd map).
+doe::CcdOptions read_ccd_options(const config::Reader& d);
+
 /// One factor map {key, low, high} of a study (or calibration) file; InputError on an empty
 /// range, a value that is not a quantity, or units that differ.
 StudyFactor read_factor(const config::Reader& f);
