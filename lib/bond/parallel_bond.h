@@ -39,7 +39,8 @@
 // critical damping of each spring with the pair's reduced mass m* and moment of inertia I*,
 //   cn = 2ζ√(m* Sn A), cs = 2ζ√(m* St A), ct = 2ζ√(I* St J), cb = 2ζ√(I* Sn I),
 // adding −cn vn n − cs vs to F_j (and its opposite to F_i) and −ct ωn n − cb ωb to M. Dashpot
-// loads are not stored in the state and do not count toward failure.
+// loads are not stored in the state and do not count toward failure. A bond between two driven
+// spheres (a grip's own bonds: m* and I* infinite) has no dashpot.
 //
 // Parameters: BondParameters (one bond's row of BondStore, plus ζ). State (per bond, to become
 // BondStore columns, not there yet): normal_force fn (N, tension positive), shear_force Fs
@@ -271,7 +272,9 @@ inline BondLoads bond_loads(const BondParameters& p, const BondState& s, const B
   const Vec3& n = k.normal;
   Vec3 force_j = -s.normal_force * n + s.shear_force;
   Vec3 moment_i = s.twisting_moment * n + s.bending_moment;
-  if (p.damping_ratio > 0.0) {
+  // Between two driven spheres (m* and I* infinite) both ends move as prescribed: the dashpot
+  // cannot act, and ∞ · 0 must not reach the loads.
+  if (p.damping_ratio > 0.0 && std::isfinite(k.reduced_mass) && std::isfinite(k.reduced_inertia)) {
     const double zeta2 = 2.0 * p.damping_ratio;
     const double m = k.reduced_mass, inertia = k.reduced_inertia;
     const double cn = zeta2 * std::sqrt(m * p.normal_stiffness * p.area());

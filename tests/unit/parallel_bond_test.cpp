@@ -1,6 +1,7 @@
 // Parallel bond kernel (lib/bond/parallel_bond.h) against closed forms and its invariances.
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Geometry>
@@ -283,4 +284,26 @@ TEST_CASE("parallel bond damping adds dashpots outside the state", "[bond]") {
                   1e-3);
   // Failure sees the elastic bond only.
   STALK_CHECK_REL(u.failure.tensile_stress, p.normal_stiffness * dx, 1e-3);
+}
+
+TEST_CASE("a damped bond between two driven spheres has no dashpot", "[bond]") {
+  // Both ends of a grip's own bond move as prescribed (mass and inertia infinite): the loads
+  // are the elastic bond's, finite, whatever ζ is.
+  auto p = paper_bond();
+  const double dt = 1e-6, speed = 1e-3;
+  const auto driven = [](BodyMotion b) {
+    b.mass = b.moment_of_inertia = std::numeric_limits<double>::infinity();
+    return b;
+  };
+  const Motion motion = [&](int k) {
+    return Pair{driven(body(speed * k * dt * kN, speed * kN)),
+                driven(body(kD0 * kN + speed * k * dt * kN, speed * kN))};
+  };
+  p.damping_ratio = 0.0;
+  const auto elastic = run(p, motion, 100, dt);
+  p.damping_ratio = 0.3;
+  const auto damped = run(p, motion, 100, dt);
+  CHECK(damped.loads.force_j.allFinite());
+  CHECK(damped.loads.torque_i.allFinite());
+  CHECK((damped.loads.force_j - elastic.loads.force_j).norm() == 0.0);
 }
