@@ -1,5 +1,6 @@
 #include "loadcase/driver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -21,6 +22,40 @@ using Clock = std::chrono::steady_clock;
 
 nlohmann::json vec(const base::Vec3& v) {
   return {v.x(), v.y(), v.z()};
+}
+
+/// Where the bonds broke: counts by family, layer pair, section and mode, and along the axis
+/// (10 equal bins over the specimen's length, from its lower end).
+nlohmann::json breaks_json(const LoadCase& lc, const sim::Simulation& sim) {
+  const auto& ps = sim.particles();
+  const auto& bs = sim.bonds();
+  nlohmann::json family = nlohmann::json::object(), layer = nlohmann::json::object();
+  nlohmann::json mode = {{"tensile", 0}, {"shear", 0}};
+  constexpr int n_bins = 10;
+  std::vector<int> axial(n_bins, 0);
+  const double z0 = lc.geometry.lower.z(), length = std::max(lc.geometry.length(), 1e-12);
+  const auto name_of = [](const std::vector<std::string>& names, std::size_t k) {
+    return k < names.size() ? names[k] : std::to_string(k);
+  };
+  for (const sim::BreakEvent& e : sim.breaks()) {
+    const std::uint32_t b = e.bond;
+    const std::string f = name_of(lc.family_names, bs.family[b]);
+    family[f] = family.value(f, 0) + 1;
+    std::string a = name_of(lc.layer_names, ps.layer[bs.i[b]]);
+    std::string c = name_of(lc.layer_names, ps.layer[bs.j[b]]);
+    if (c < a) std::swap(a, c);
+    const std::string pair = a == c ? a : a + "+" + c;
+    layer[pair] = layer.value(pair, 0) + 1;
+    mode[e.mode == 1 ? "tensile" : "shear"] =
+        mode[e.mode == 1 ? "tensile" : "shear"].get<int>() + 1;
+    const double z = 0.5 * (ps.position[bs.i[b]].z() + ps.position[bs.j[b]].z());
+    const int bin = std::clamp(static_cast<int>((z - z0) / length * n_bins), 0, n_bins - 1);
+    ++axial[static_cast<std::size_t>(bin)];
+  }
+  return {{"by_family", family},
+          {"by_layer", layer},
+          {"by_mode", mode},
+          {"axial", {{"from", z0}, {"length", length}, {"counts", axial}}}};
 }
 
 /// The load case as resolved, defaults included (SI units).
@@ -285,6 +320,7 @@ RunResult run_load_case(const LoadCase& lc, const std::filesystem::path& out,
       {"particles", sim.particles().size()},
       {"bonds", sim.bonds().size()},
       {"broken_bonds", sim.n_broken_bonds()},
+      {"breaks", breaks_json(lc, sim)},
       {"time_step", sim.time_step()},
       {"stability", stability_json(sim.stability())},
       {"steps", sim.step_count()},
