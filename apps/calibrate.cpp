@@ -45,17 +45,8 @@ void run_calibrate_command(CalibrateOptions& o) {
                            cal.factors.size(), cal.responses.size(), out.string());
   calibrate::CalibrationControl control;
   control.interrupt = &interrupt_flag();
-  const bool quiet = o.quiet;
-  control.on_stage = [](const std::string& stage, int runs) {
-    std::cout << fmt::format("{}: {} runs\n", stage, runs) << std::flush;
-  };
-  control.on_run = [quiet](const study::RunRecord& r, int done, int total) {
-    if (quiet) return;
-    std::cout << fmt::format("  run {:4d} ({}/{}) {}{}{}\n", r.index, done, total, r.status,
-                             r.reused ? " (kept from before)" : "",
-                             r.error.empty() ? "" : ": " + r.error)
-              << std::flush;
-  };
+  control.on_stage = print_stage;
+  control.on_run = run_printer(o.quiet);
   catch_interrupt();
   const calibrate::CalibrationResult res = calibrate::run_calibration(cal, library, out, control);
   release_interrupt();

@@ -12,5 +12,6 @@ void add_run_command(CLI::App& app);
 void add_test_commands(CLI::App& app);
 void add_study_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
+void add_diagnose_command(CLI::App& app);
 
 }  // namespace stalk::apps

@@ -5,6 +5,7 @@
 #include "apps/commands.h"
 #include "calibrate/calibration_schema.h"
 #include "config/schema.h"
+#include "diagnose/dataset_schema.h"
 #include "loadcase/load_case.h"
 #include "material/material.h"
 #include "scene/scene.h"
@@ -56,7 +57,16 @@ void run_explain(const ExplainOptions& o) {
               << config::markdown_reference(study::study_schema(), "Study files (stalk study)")
               << "\n"
               << config::markdown_reference(calibrate::calibration_schema(),
-                                            "Calibration files (stalk calibrate)");
+                                            "Calibration files (stalk calibrate)")
+              << "\n"
+              << config::markdown_reference(diagnose::diagnosis_schema(),
+                                            "Diagnosis files (stalk diagnose)")
+              << "\n"
+              << config::markdown_reference(diagnose::metadata_schema(),
+                                            "Dataset load-case metadata (metadata.yaml)")
+              << "\n"
+              << config::markdown_reference(diagnose::dataset_schema(),
+                                            "Dataset description (dataset.yaml)");
     return;
   }
   if (o.key.empty()) {

@@ -1,6 +1,9 @@
 #include "apps/inputs.h"
 
 #include <csignal>
+#include <iostream>
+
+#include <fmt/format.h>
 
 namespace stalk::apps {
 
@@ -53,6 +56,20 @@ void catch_interrupt() {
 
 void release_interrupt() {
   std::signal(SIGINT, SIG_DFL);
+}
+
+void print_stage(const std::string& stage, int runs) {
+  std::cout << fmt::format("{}: {} runs\n", stage, runs) << std::flush;
+}
+
+std::function<void(const study::RunRecord&, int, int)> run_printer(bool quiet) {
+  return [quiet](const study::RunRecord& r, int done, int total) {
+    if (quiet) return;
+    std::cout << fmt::format("  run {:4d} ({}/{}) {}{}{}\n", r.index, done, total, r.status,
+                             r.reused ? " (kept from before)" : "",
+                             r.error.empty() ? "" : ": " + r.error)
+              << std::flush;
+  };
 }
 
 }  // namespace stalk::apps

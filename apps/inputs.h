@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 
 #include "config/document.h"
 #include "material/material.h"
+#include "study/study.h"
 
 namespace stalk::apps {
 
@@ -37,5 +39,10 @@ material::Library make_library(const InputOptions& options);
 const std::atomic<bool>& interrupt_flag();
 void catch_interrupt();
 void release_interrupt();
+
+/// The progress lines of a command that runs studies in stages (calibrate, diagnose): a line
+/// per stage, and one per run unless `quiet`.
+void print_stage(const std::string& stage, int runs);
+std::function<void(const study::RunRecord&, int, int)> run_printer(bool quiet);
 
 }  // namespace stalk::apps

@@ -34,6 +34,7 @@ int run(int argc, char** argv) {
   apps::add_test_commands(app);
   apps::add_study_command(app);
   apps::add_calibrate_command(app);
+  apps::add_diagnose_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -70,3 +70,11 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
                    $<TARGET_FILE:stalk> "${MPIEXEC_EXECUTABLE}" "${CMAKE_CURRENT_BINARY_DIR}/mpi-study")
   set_tests_properties(study.mpirun_equals_local PROPERTIES TIMEOUT 600)
 endif()
+
+# The shipped diagnoses (the tutorial's and the real-data check) read and check: dataset,
+# model, effects (nothing runs).
+foreach(diagnosis tomato_example tomato_literature)
+  add_test(NAME docs.diagnosis_${diagnosis}_checks
+           COMMAND $<TARGET_FILE:stalk> diagnose
+                   "${PROJECT_SOURCE_DIR}/specimens/diagnoses/${diagnosis}.yaml" --check)
+endforeach()

@@ -7,6 +7,10 @@
 
 #include <unistd.h>
 
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
 #include <catch2/catch.hpp>
 
 #include "base/vec3.h"
@@ -80,6 +84,13 @@ inline specimen::Specimen build_document(const config::Document& doc) {
 }
 
 /// A fresh, empty folder for one test, unique to this process so suites can run side by side.
+/// The JSON document of a file the test requires.
+inline nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  REQUIRE(in);
+  return nlohmann::json::parse(in);
+}
+
 inline std::filesystem::path fresh_folder(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("stalk-test-" + std::to_string(::getpid()) + "-" + name);

@@ -11,17 +11,17 @@
 #include "loadcase/registry.h"
 
 namespace stalk::calibrate {
-namespace {
 
 namespace dim = base::dim;
 
-/// The SI dimension of a flat derived result, by its name.
 base::Dimension result_dimension(const std::string& name) {
   const auto ends = [&](const char* s) { return name.ends_with(s); };
   if (ends("force")) return dim::force;
   if (ends("displacement")) return dim::length;
   if (name == "initial_stiffness" || ends(".stiffness")) return base::Dimension::of(1, 0, -2);
-  if (ends("work") || ends("work_to_peak")) return base::Dimension::of(1, 2, -2);
+  if (ends("work") || ends("work_to_peak") || ends("work_to_failure"))
+    return base::Dimension::of(1, 2, -2);
+  if (ends("slope")) return base::Dimension::of(1, 0, -2);
   if (ends("strength") || ends("modulus")) return dim::pressure;
   if (ends("flexural_rigidity")) return base::Dimension::of(1, 3, -2);
   if (ends("second_moment")) return base::Dimension::of(0, 4, 0);
@@ -30,7 +30,6 @@ base::Dimension result_dimension(const std::string& name) {
   return dim::none;  // strains, ratios, counts
 }
 
-/// The unit a report writes a result in: N, m, N/m, J, Pa, else the SI symbol.
 std::string unit_symbol(const base::Dimension& d) {
   if (d == dim::force) return "N";
   if (d == dim::length) return "m";
@@ -41,7 +40,6 @@ std::string unit_symbol(const base::Dimension& d) {
   return d.is_none() ? "" : base::si_symbol(d);
 }
 
-/// The flat results a load case's test derives (from a three-row rising curve).
 std::vector<std::string> result_names(const loadcase::LoadCase& lc) {
   loadcase::Curve c;
   for (int k = 0; k < 3; ++k) {
@@ -55,6 +53,8 @@ std::vector<std::string> result_names(const loadcase::LoadCase& lc) {
     names.push_back(name);
   return names;
 }
+
+namespace {
 
 study::Study one_case_study(const Calibration& cal, const LoadCaseTargets& lc) {
   study::Study s;

@@ -23,9 +23,11 @@
 #include <string>
 #include <vector>
 
+#include "base/units.h"
 #include "config/document.h"
 #include "doe/designs.h"
 #include "doe/screening.h"
+#include "loadcase/load_case.h"
 #include "material/material.h"
 #include "study/study.h"
 
@@ -92,6 +94,15 @@ struct Calibration {
   std::vector<std::string> replicate_values;  ///< of the confirmation
   int workers = 0;
 };
+
+/// The SI dimension of a flat derived result, by its name (strains, ratios, counts: none).
+base::Dimension result_dimension(const std::string& name);
+/// The unit a report writes a result in: N, m, N/m, J, Pa, else the SI symbol.
+std::string unit_symbol(const base::Dimension& d);
+
+/// The flat results a load case's test derives, as the study table names them (from a
+/// three-row rising curve).
+std::vector<std::string> result_names(const loadcase::LoadCase& lc);
 
 /// Reads a calibration and its target curves, and checks every load case with its overrides
 /// and every factor at both levels (nothing runs); InputError on bad input.

@@ -9,22 +9,11 @@
 #include <fmt/format.h>
 
 #include "base/units.h"
+#include "loadcase/curve_file.h"
 #include "study/study.h"
 
 namespace stalk::calibrate {
 namespace {
-
-std::vector<std::string> split_row(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) {
-    const auto first = cell.find_first_not_of(" \t\r\"");
-    const auto last = cell.find_last_not_of(" \t\r\"");
-    cells.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
-  }
-  return cells;
-}
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -36,7 +25,7 @@ void read_replicate(const std::filesystem::path& file, double displacement_scale
   if (!in) throw base::InputError(where, "curve", "cannot read the curve file " + file.string());
   std::string line;
   std::getline(in, line);
-  const std::vector<std::string> header = split_row(line);
+  const std::vector<std::string> header = loadcase::csv_cells(line);
   const auto column = [&](const char* name) {
     const auto at = std::find(header.begin(), header.end(), name);
     if (at == header.end())
@@ -49,7 +38,7 @@ void read_replicate(const std::filesystem::path& file, double displacement_scale
   std::vector<double> d, f;
   for (int row = 2; std::getline(in, line); ++row) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::vector<std::string> cells = split_row(line);
+    const std::vector<std::string> cells = loadcase::csv_cells(line);
     const base::SourceLocation at{fmt::format("{}:{}", file.string(), row)};
     double v[2] = {0, 0};
     const std::size_t cols[2] = {cd, cf};
@@ -110,23 +99,8 @@ double response_value(const Calibration& cal, const Response& r, const nlohmann:
   }
   const auto& curve = cal.load_cases[static_cast<std::size_t>(r.load_case)]
                           .curves[static_cast<std::size_t>(r.curve)];
-  std::ifstream in(run_folder / "curve.csv");
-  std::string line;
-  if (!in || !std::getline(in, line)) return kNaN;
-  const std::vector<std::string> header = split_row(line);
-  const auto cd = std::find(header.begin(), header.end(), "displacement");
-  const auto cf = std::find(header.begin(), header.end(), "force");
-  if (cd == header.end() || cf == header.end()) return kNaN;
   std::vector<double> d, f;
-  while (std::getline(in, line)) {
-    const auto cells = split_row(line);
-    double x = 0, y = 0;
-    const auto i = static_cast<std::size_t>(cd - header.begin());
-    const auto j = static_cast<std::size_t>(cf - header.begin());
-    if (i < cells.size() && j < cells.size() && base::parse_number(cells[i], x) &&
-        base::parse_number(cells[j], y) && (d.empty() || x > d.back()))
-      d.push_back(x), f.push_back(y);
-  }
+  if (!loadcase::read_curve_file(run_folder, d, f)) return kNaN;
   return interpolate(d, f, curve.stations[static_cast<std::size_t>(r.station)]);
 }
 

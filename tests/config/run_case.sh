@@ -13,7 +13,8 @@
 #                    (quotes group words; nothing is expanded or executed)
 #   # spec:   PATH   optional; build PATH instead of CASE_FILE (a file that does not exist)
 #   # command: NAME  optional; the subcommand, `build` (default), `run` (CASE_FILE is a scene),
-#                    `study` (a study file), `calibrate` (a calibration file)
+#                    `study` (a study file), `calibrate` (a calibration file), `diagnose` (a
+#                    diagnosis file)
 #                    or a load test, `shear`, `bend`, `tension`, `compress` (a load case)
 #   # out:    MODE   optional; MODE is one of
 #                      file        WORK_DIR/out is created as a regular file before the run
@@ -74,8 +75,8 @@ while IFS= read -r line || [[ -n "$line" ]]; do
 done < "$case_file"
 
 case "$command" in
-  build | run | shear | bend | tension | compress | study | calibrate) ;;
-  *) fail "unknown '# command: $command' (expected build, run, shear, bend, tension, compress, study or calibrate)" ;;
+  build | run | shear | bend | tension | compress | study | calibrate | diagnose) ;;
+  *) fail "unknown '# command: $command' (expected build, run, shear, bend, tension, compress, study, calibrate or diagnose)" ;;
 esac
 [[ $have_expect -eq 1 && -n "$expect" ]] || fail "the header has no '# expect: TEXT' line"
 case "$out_mode" in

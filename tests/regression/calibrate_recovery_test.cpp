@@ -13,12 +13,6 @@
 namespace stalk::test {
 namespace {
 
-nlohmann::json read_json(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  REQUIRE(in);
-  return nlohmann::json::parse(in);
-}
-
 TEST_CASE("a calibration recovers the stiffness its targets were made with", "[calibrate][slow]") {
   const auto out = fresh_folder("calibrate_recovery");
   const std::string cal = (kSourceDir / "tests" / "calibrate" / "tension_recovery.yaml").string();

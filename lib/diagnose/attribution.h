@@ -1,0 +1,69 @@
+// Which unmodelled effect explains the gap (docs/theory.md §23.3), in the linear model of the
+// standardised residual r_i = (ȳ_i − y_i)/SE_i over the N quantities of the calibration load
+// cases:
+//   J  (N × P)  the base parameters' sensitivities, ∂y_i/∂ln p_j / SE_i (what recalibrating
+//               them could absorb);  Q an orthonormal basis of its column space (SVD, rank by
+//               singular values above 1e-9 of the largest).
+//   S_e (N)     effect e's signature, ∂y_i/∂s / SE_i.
+//   r⊥ = r − Q Qᵀ r,  s⊥ = S_e − Q Qᵀ S_e        (what recalibration cannot absorb)
+//   χ²₀ = |r|² (base model), χ²_r = |r⊥|² (recalibrated), ν = N − rank J
+//   ŝ = s⊥ᵀ r⊥ / |s⊥|² clamped to the effect's range, SE(ŝ) = 1/|s⊥|
+//   Δχ² = 2 ŝ s⊥ᵀ r⊥ − ŝ² |s⊥|²   (= (s⊥ᵀ r⊥)²/|s⊥|² unclamped: the χ² an added effect removes)
+//   match = s⊥ᵀ r⊥ /(|s⊥| |r⊥|),  identifiability = |s⊥| / |S_e|
+//   p = P(χ²₁ > Δχ²), Bonferroni over the K effects that apply: significant when K p < α.
+//   confusion C_ab = |s⊥_aᵀ s⊥_b| /(|s⊥_a| |s⊥_b|).
+// Verdicts: "undetermined" when ν ≤ 0 (the base parameters can meet every row, so nothing is
+// tested); "consistent" when P(χ²_ν > χ²_r) ≥ α (recalibration alone closes the gap to the
+// noise), else the best significant effect ("explained" when what it leaves is within the
+// noise, P(χ²_{ν−1} > χ²_r − Δχ²) ≥ α, else "partly explained"), else "unexplained".
+// The base-parameter step that goes with an effect at ŝ is δ ln p = J⁺ (r − S_e ŝ).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace stalk::diagnose {
+
+struct EffectScore {
+  int effect = 0;  ///< column of the signatures
+  bool applies = true;
+  double strength = 0.0, strength_se = 0.0;
+  double delta_chi2 = 0.0, p = 1.0, p_adjusted = 1.0;
+  double match = 0.0, identifiability = 0.0;
+  bool significant = false;
+  bool at_bound = false;  ///< ŝ was clamped to the effect's range
+};
+
+struct Attribution {
+  int n = 0, rank = 0;
+  double chi2_base = 0.0, chi2_recalibrated = 0.0, p_recalibrated = 1.0;
+  Eigen::VectorXd base_step;        ///< δ ln p of recalibration alone
+  std::vector<EffectScore> scores;  ///< per effect, in the signatures' order
+  std::vector<int> ranking;         ///< effects that apply, by Δχ², largest first
+  Eigen::MatrixXd confusion;        ///< effects × effects
+  std::string verdict;              ///< consistent, explained, partly explained, unexplained
+  int best = -1;                    ///< the effect named (explained or partly), else −1
+
+  /// δ ln p with effect e at strength s.
+  Eigen::VectorXd step_with(int e, double s) const;
+  Eigen::MatrixXd j_pinv, signatures;
+  Eigen::VectorXd residual;
+};
+
+struct EffectRange {
+  double lowest = 0.0, highest = 0.0;
+  bool applies = true;
+};
+
+/// The pseudo-inverse of `a` by SVD, singular values above 1e-9 of the largest kept; their
+/// count in `rank` (and U's columns of them in `basis`, when given).
+Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& a, int& rank,
+                               Eigen::MatrixXd* basis = nullptr);
+
+Attribution attribute(const Eigen::VectorXd& residual, const Eigen::MatrixXd& base,
+                      const Eigen::MatrixXd& signatures, const std::vector<EffectRange>& ranges,
+                      double alpha);
+
+}  // namespace stalk::diagnose

@@ -1,0 +1,95 @@
+#include "diagnose/gap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/normal.hpp>
+
+namespace stalk::diagnose {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+void score_rows(std::vector<GapRow>& rows) {
+  const boost::math::normal normal;
+  for (GapRow& r : rows) {
+    r.relative_error = r.measured != 0 ? (r.simulated - r.measured) / std::abs(r.measured) : kNaN;
+    const double var_m =
+        std::isfinite(r.measured_sd) && r.n > 0 ? r.measured_sd * r.measured_sd / r.n : kNaN;
+    const double var_s = std::isfinite(r.simulated_sd) && r.n_simulated > 1
+                             ? r.simulated_sd * r.simulated_sd / r.n_simulated
+                             : 0.0;
+    r.se = std::sqrt(var_m + var_s);
+    if (std::isfinite(r.se) && r.se > 0 && std::isfinite(r.simulated)) {
+      r.z = (r.simulated - r.measured) / r.se;
+      r.p = 2 * boost::math::cdf(boost::math::complement(normal, std::abs(r.z)));
+    } else {
+      r.z = r.p = kNaN;
+    }
+  }
+}
+
+void control_rows(std::vector<GapRow>& rows, Control control, double alpha) {
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (std::isfinite(rows[k].p))
+      order.push_back(k);
+    else
+      rows[k].controlled = kNaN, rows[k].flagged = false;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return rows[a].p < rows[b].p; });
+  const double m = static_cast<double>(order.size());
+  if (control == Control::benjamini_hochberg) {
+    double running = 1.0;
+    for (std::size_t i = order.size(); i-- > 0;) {
+      running = std::min(running, m * rows[order[i]].p / static_cast<double>(i + 1));
+      rows[order[i]].controlled = running;
+    }
+  } else {
+    double running = 0.0;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      running = std::max(running, std::min(1.0, (m - static_cast<double>(i)) * rows[order[i]].p));
+      rows[order[i]].controlled = running;
+    }
+  }
+  for (const std::size_t k : order)
+    rows[k].flagged = rows[k].controlled < alpha;
+}
+
+double chi_square(const std::vector<GapRow>& rows, bool held_out, int& n) {
+  double sum = 0;
+  n = 0;
+  for (const GapRow& r : rows)
+    if (r.held_out == held_out && std::isfinite(r.z)) sum += r.z * r.z, ++n;
+  return sum;
+}
+
+double chi_square_tail(double x, double dof) {
+  if (!(dof > 0)) return kNaN;
+  if (!(x > 0)) return 1.0;
+  return boost::math::cdf(boost::math::complement(boost::math::chi_squared(dof), x));
+}
+
+double chi_square_critical(double a, double dof) {
+  return boost::math::quantile(boost::math::complement(boost::math::chi_squared(dof), a));
+}
+
+double aicc(double chi2, int k, int n) {
+  if (n <= k + 1) return kNaN;
+  return chi2 + 2.0 * k + 2.0 * k * (k + 1) / static_cast<double>(n - k - 1);
+}
+
+double bic(double chi2, int k, int n) {
+  return chi2 + k * std::log(static_cast<double>(n));
+}
+
+double closure(double before, double after, int n) {
+  if (!(before > n)) return kNaN;
+  return (before - after) / (before - n);
+}
+
+}  // namespace stalk::diagnose

@@ -1,0 +1,64 @@
+// Where the model disagrees with the measurements (docs/theory.md §23.2): one row per load case
+// and measured quantity, with the gap in units of its uncertainty and multiple-comparison
+// control over the table.
+//
+//   e   = (y − ȳ)/ȳ                          relative error of the simulated y
+//   SE  = √(s²/n + s_y²/n_y)                 s, n of the replicates; s_y, n_y of the model's
+//                                            replicates (0 for a deterministic model)
+//   z   = (y − ȳ)/SE,   p = 2 (1 − Φ(|z|))   (a normal reference: SE is taken as known)
+//   Benjamini–Hochberg q over the m rows with a p: q_(i) = min_{j ≥ i} m p_(j)/j (FDR);
+//   Holm: p_(i) → max_{j ≤ i} min(1, (m − j + 1) p_(j)) (family-wise).
+// A row is flagged when its controlled value is below α. A quantity the source gives without
+// an SD has no z unless the diagnosis assumes a coefficient of variation (`assumed_cv`); the
+// table says which.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace stalk::diagnose {
+
+struct GapRow {
+  int load_case = 0;      ///< index in the diagnosis' load cases
+  std::string case_name;  ///< the dataset's load case
+  std::string name;       ///< quantity
+  std::string phase;      ///< elastic, pre-peak, post-peak, result
+  std::string unit;       ///< SI symbol
+  bool held_out = false;
+  double measured = 0.0, measured_sd = 0.0;  ///< SD NaN when not given
+  int n = 0;
+  bool sd_assumed = false;  ///< the SD is assumed_cv · |mean|
+  double simulated = 0.0, simulated_sd = 0.0;
+  int n_simulated = 1;
+  double se = 0.0;  ///< the SE above (NaN without an SD)
+  double relative_error = 0.0, z = 0.0, p = 0.0, controlled = 0.0;
+  bool flagged = false;
+};
+
+enum class Control { benjamini_hochberg, holm };
+
+/// Fills se, relative_error, z, p of each row.
+void score_rows(std::vector<GapRow>& rows);
+
+/// Fills `controlled` (q or Holm's adjusted p) and `flagged` over the rows with a finite p.
+void control_rows(std::vector<GapRow>& rows, Control control, double alpha);
+
+/// Σ z² over the rows (finite z), and their count.
+double chi_square(const std::vector<GapRow>& rows, bool held_out, int& n);
+
+/// P(χ²_ν > x).
+double chi_square_tail(double x, double dof);
+/// The χ²_ν quantile exceeded with probability a.
+double chi_square_critical(double a, double dof);
+
+/// AICc = χ² + 2k + 2k(k + 1)/(n − k − 1) (NaN when n ≤ k + 1) and BIC = χ² + k ln n of a
+/// Gaussian likelihood with known SEs (the constant dropped).
+double aicc(double chi2, int k, int n);
+double bic(double chi2, int k, int n);
+
+/// The share of the gap above the replicate-scatter floor that a change closed:
+/// (χ²_before − χ²_after)/(χ²_before − n), n the expected χ² of scatter alone; NaN when the
+/// gap before is within the floor.
+double closure(double chi2_before, double chi2_after, int n);
+
+}  // namespace stalk::diagnose

@@ -1,0 +1,245 @@
+#include "diagnose/runner.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "diagnose/evaluate.h"
+#include "diagnose/recalibrate.h"
+#include "loadcase/curve_file.h"
+
+namespace stalk::diagnose {
+
+bool read_run_curve(const std::filesystem::path& folder, std::vector<double>& d,
+                    std::vector<double>& f) {
+  return loadcase::read_curve_file(folder, d, f);
+}
+
+DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& library,
+                              const std::filesystem::path& out, const DiagnosisControl& control) {
+  DiagnosisResult res;
+  const Evaluator ev(d, library);
+  const int n_cases = ev.n_cases();
+  const int n_absorb = static_cast<int>(d.absorb.size());
+  const int n_effects = static_cast<int>(d.effects.size());
+
+  // Stage 1: the signature runs: the base model, each parameter at p (1 + h), each effect at
+  // its reference strength (a curve transform needs no run).
+  std::vector<std::vector<std::vector<std::string>>> points{{{}}};
+  for (int j = 0; j < n_absorb; ++j) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n_absorb);
+    x(j) = std::log1p(d.absorb[static_cast<std::size_t>(j)].step);
+    std::vector<std::vector<std::string>> per_case;
+    for (int c = 0; c < n_cases; ++c)
+      per_case.push_back({ev.parameters(c, x)[static_cast<std::size_t>(j)]});
+    points.push_back(per_case);
+    res.absorb_labels.push_back(d.absorb[static_cast<std::size_t>(j)].label);
+  }
+  std::vector<int> effect_point(static_cast<std::size_t>(n_effects), -1);
+  res.effect_notes.assign(static_cast<std::size_t>(n_effects), "");
+  for (int e = 0; e < n_effects; ++e) {
+    const EffectInfo& info = *d.effects[static_cast<std::size_t>(e)];
+    res.effect_names.push_back(info.name);
+    if (info.kind == EffectKind::curve_transform) continue;
+    std::vector<std::vector<std::string>> per_case;
+    std::vector<std::string> missing;
+    for (int c = 0; c < n_cases; ++c) {
+      std::string why;
+      const auto o = ev.effect(c, e, info.reference, {}, why);
+      if (!o)
+        missing.push_back(fmt::format("{}: {}", d.cases[static_cast<std::size_t>(c)].data, why));
+      per_case.push_back(o.value_or(std::vector<std::string>{}));
+    }
+    if (missing.size() == static_cast<std::size_t>(n_cases)) {
+      res.effect_notes[static_cast<std::size_t>(e)] = fmt::format("{}", fmt::join(missing, "; "));
+      continue;
+    }
+    for (const std::string& m : missing)
+      res.notes.push_back(
+          fmt::format("{} does not apply in {} (its signature there is 0)", info.name, m));
+    effect_point[static_cast<std::size_t>(e)] = static_cast<int>(points.size());
+    points.push_back(per_case);
+  }
+  const std::filesystem::path sig_folder = d.signatures.empty() ? out / "signatures" : d.signatures;
+  const study::Study sig = point_study(d, points);
+  const auto sig_records = ev.run(sig, sig_folder, control, "signatures");
+
+  for (const study::RunRecord& rec : sig_records)
+    if (rec.status == "diverged" && is_usable(rec))
+      res.notes.push_back(fmt::format(
+          "signature run {} ({}) diverged after {} bonds broke; its curve up to then is used: {}",
+          rec.index, sig.runs[static_cast<std::size_t>(rec.index)].load_case,
+          rec.summary.value("broken_bonds", 0), rec.error));
+  // The base model's gap.
+  res.base.label = "base";
+  res.base.rows = ev.rows(ev.values(sig, sig_records, sig_folder, 0, 0.0));
+  control_rows(res.base.rows, d.control, d.alpha);
+  res.base.overrides.assign(static_cast<std::size_t>(n_cases), {});
+  for (int c = 0; c < n_cases; ++c) {
+    res.base.runs.push_back(ev.run_folder(sig_folder, 0, c));
+    const auto& rec = sig_records[static_cast<std::size_t>(c) * ev.n_replicates()];
+    if (!is_usable(rec))
+      throw std::runtime_error(fmt::format("the base model's run in load case {} {}: {}",
+                                           d.cases[static_cast<std::size_t>(c)].load_case,
+                                           rec.status, rec.error));
+    res.breaks.push_back(rec.summary.value("breaks", nlohmann::json::object()));
+  }
+  finish_gap(res.base, nullptr);
+
+  // Stage 2: the linear attribution over the calibration load cases' rows.
+  for (std::size_t i = 0; i < res.base.rows.size(); ++i)
+    if (!res.base.rows[i].held_out && std::isfinite(res.base.rows[i].z))
+      res.attribution_rows.push_back(static_cast<int>(i));
+  const std::vector<int>& which = res.attribution_rows;
+  const std::vector<std::size_t> q = quantity_indices(res.base.rows, n_cases);
+  const auto n_rows = static_cast<Eigen::Index>(which.size());
+  Eigen::VectorXd resid(n_rows);
+  for (Eigen::Index i = 0; i < n_rows; ++i) {
+    const GapRow& r = res.base.rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])];
+    resid(i) = (r.measured - r.simulated) / r.se;
+  }
+  Eigen::MatrixXd jac(n_rows, n_absorb), sigm(n_rows, n_effects);
+  for (int j = 0; j < n_absorb; ++j) {
+    const AbsorbParameter& a = d.absorb[static_cast<std::size_t>(j)];
+    Eigen::VectorXd col = standardised_change(res.base.rows, which, q,
+                                              ev.values(sig, sig_records, sig_folder, 1 + j, 0.0),
+                                              std::log1p(a.step));
+    for (Eigen::Index i = 0; i < col.size(); ++i)
+      if (!std::isfinite(col(i))) {
+        res.notes.push_back(fmt::format(
+            "the run of {} at +{:.0f} % gave no {} in {}: its "
+            "sensitivity there is taken as 0",
+            a.label, 100 * a.step,
+            res.base.rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])].name,
+            res.base.rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])].case_name));
+        col(i) = 0.0;
+      }
+    jac.col(j) = col;
+  }
+  std::vector<EffectRange> ranges(static_cast<std::size_t>(n_effects));
+  for (int e = 0; e < n_effects; ++e) {
+    const EffectInfo& info = *d.effects[static_cast<std::size_t>(e)];
+    EffectRange& range = ranges[static_cast<std::size_t>(e)];
+    range.lowest = info.lowest, range.highest = info.highest;
+    const bool transform = info.kind == EffectKind::curve_transform;
+    sigm.col(e).setZero();
+    if (!transform && effect_point[static_cast<std::size_t>(e)] < 0) {
+      range.applies = false;
+      continue;
+    }
+    // A curve transform is differenced against the base read the same way (from curve.csv).
+    const Eigen::VectorXd col =
+        transform ? standardised_difference(
+                        res.base.rows, which, q,
+                        ev.values(sig, sig_records, sig_folder, 0, info.reference, true),
+                        ev.values(sig, sig_records, sig_folder, 0, 0.0, true), info.reference)
+                  : standardised_change(res.base.rows, which, q,
+                                        ev.values(sig, sig_records, sig_folder,
+                                                  effect_point[static_cast<std::size_t>(e)], 0.0),
+                                        info.reference);
+    if (!col.allFinite()) {
+      range.applies = false;
+      for (Eigen::Index i = 0; i < col.size(); ++i)
+        if (!std::isfinite(col(i)) && res.effect_notes[static_cast<std::size_t>(e)].empty()) {
+          const GapRow& r =
+              res.base.rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])];
+          res.effect_notes[static_cast<std::size_t>(e)] =
+              fmt::format("its run gave no {} in {}", r.name, r.case_name);
+        }
+      continue;
+    }
+    sigm.col(e) = col;
+  }
+  res.attribution = attribute(resid, jac, sigm, ranges, d.alpha);
+
+  // Stage 3: recalibration alone, and with each top effect, run (recalibrate.h).
+  std::vector<bool> active(static_cast<std::size_t>(n_absorb));
+  const double largest = jac.size() > 0 ? jac.colwise().norm().maxCoeff() : 0.0;
+  for (int j = 0; j < n_absorb; ++j)
+    active[static_cast<std::size_t>(j)] = jac.col(j).norm() > 1e-9 * largest && largest > 0;
+  const auto start_x = [&](const Eigen::VectorXd& step) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n_absorb);
+    for (int j = 0; j < n_absorb; ++j)
+      if (active[static_cast<std::size_t>(j)] && step.size() > j)
+        x(j) = std::clamp(step(j), -std::log(3.0), std::log(3.0));
+    return x;
+  };
+  std::vector<RecalibrationStart> starts;
+  const int rho = res.attribution.rank;
+  starts.push_back({"recalibrated", -1, start_x(res.attribution.base_step), 0.0, active, rho});
+  int added = 0;
+  for (const int e : res.attribution.ranking) {
+    if (added >= d.confirm_effects) break;
+    const EffectScore& s = res.attribution.scores[static_cast<std::size_t>(e)];
+    if (!(s.delta_chi2 > 0)) break;
+    ++added;
+    starts.push_back({"recalibrated + " + std::string(d.effects[static_cast<std::size_t>(e)]->name),
+                      e, start_x(res.attribution.step_with(e, s.strength)), s.strength, active,
+                      rho + 1});
+  }
+  for (std::size_t m = 0; m < starts.size(); ++m)
+    res.confirmed.push_back(recalibrate(ev, starts[m], res.base,
+                                        out / "recalibrate" / fmt::format("model{}", m), control));
+  // The verdict on the models run: the recalibrated model against the noise, then the best
+  // effect model against it by the likelihood ratio (Bonferroni over the effects that apply).
+  {
+    const Attribution& a = res.attribution;
+    const double nu = a.n - a.rank;
+    const ModelGap& recal = res.confirmed.front();
+    const int n_apply = static_cast<int>(a.ranking.size());
+    if (nu <= 0) {
+      res.verdict = "undetermined";
+      res.verdict_text = fmt::format(
+          "undetermined: the {} base parameters can meet all {} rows (rank {}), so the data "
+          "test nothing; give more quantities or load cases, or absorb fewer parameters",
+          d.absorb.size(), a.n, a.rank);
+    } else if (const double p0 = chi_square_tail(recal.chi2, nu); p0 >= d.alpha) {
+      res.verdict = "consistent";
+      res.verdict_text = fmt::format(
+          "consistent: the recalibrated base model meets the calibration rows within their "
+          "noise (χ² {:.2f} over {} rows, ν = {}, p = {:.2g}; the base model {:.2f})",
+          recal.chi2, recal.n, nu, p0, res.base.chi2);
+    } else {
+      const ModelGap* best = nullptr;
+      for (std::size_t m = 1; m < res.confirmed.size(); ++m)
+        if (best == nullptr || res.confirmed[m].chi2 < best->chi2) best = &res.confirmed[m];
+      const double drop = best != nullptr ? recal.chi2 - best->chi2 : 0.0;
+      const double p_drop = std::min(1.0, n_apply * chi_square_tail(drop, 1.0));
+      if (best != nullptr && drop > 0 && p_drop < d.alpha) {
+        res.named = best->effect;
+        const double p1 = nu - 1 > 0 ? chi_square_tail(best->chi2, nu - 1) : 1.0;
+        res.verdict = p1 >= d.alpha ? "explained" : "partly explained";
+        res.verdict_text = fmt::format(
+            "{} by {} at strength {:.3g}: recalibrated with it the model's χ² falls from {:.2f} "
+            "to {:.2f} over {} rows (likelihood ratio p = {:.2g}, Bonferroni over {} effects); "
+            "what is left is {}within the noise (p = {:.2g})",
+            res.verdict, d.effects[static_cast<std::size_t>(best->effect)]->name, best->strength,
+            recal.chi2, best->chi2, best->n, p_drop, n_apply, p1 >= d.alpha ? "" : "not ", p1);
+      } else {
+        res.verdict = "unexplained";
+        res.verdict_text = fmt::format(
+            "unexplained: the recalibrated model misses the calibration rows (χ² {:.2f} over {} "
+            "rows, p = {:.2g}) and no effect tried removes significantly more",
+            recal.chi2, recal.n, p0);
+      }
+    }
+  }
+  // What the held-out load cases say of the recalibrated models.
+  std::vector<std::string> held;
+  for (const ModelGap& g : res.confirmed)
+    if (g.n_held_out > 0) {
+      const double p = chi_square_tail(g.chi2_held_out, g.n_held_out);
+      held.push_back(
+          fmt::format("{} {} (χ² {:.1f} over {} rows, p = {:.2g})", g.label,
+                      p < d.alpha ? "disagrees with them" : "meets them within the noise",
+                      g.chi2_held_out, g.n_held_out, p));
+    }
+  if (!held.empty()) res.held_out = fmt::format("held-out load cases: {}", fmt::join(held, "; "));
+  return res;
+}
+
+}  // namespace stalk::diagnose

@@ -1,0 +1,81 @@
+// The diagnosis, run (docs/theory.md §23): every model run goes through the study runner.
+//
+//   signatures/  the base model, each absorbed parameter at p (1 + h), each effect at its
+//                reference strength, in every load case (and replicate): computed once per
+//                base model, reused by any diagnosis that names the same folder (resume).
+//   recalibrate/ the model recalibrated, and with each top effect added, by Gauss–Newton
+//                (recalibrate.h): from the signatures' linear step, `iterations` further steps
+//                with the sensitivities computed again at each point; the gap after is the
+//                simulated one of the best point, not a prediction.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
+#include "diagnose/attribution.h"
+#include "diagnose/diagnosis.h"
+#include "diagnose/gap.h"
+
+namespace stalk::diagnose {
+
+/// A model run in full: its overrides per load case and the rows of its gap.
+struct ModelGap {
+  std::string label;  ///< "base", "recalibrated", "recalibrated + weak_interface"
+  int effect = -1;    ///< index in Diagnosis::effects, −1 for none
+  double strength = 0.0;
+  int parameters = 0;  ///< k of AICc/BIC: parameters fitted to the data
+  std::vector<std::vector<std::string>> overrides;  ///< per load case, after the base model's
+  std::vector<GapRow> rows;
+  std::vector<std::filesystem::path> runs;  ///< per load case, its (first replicate's) folder
+  double chi2 = 0.0, chi2_held_out = 0.0;
+  int n = 0, n_held_out = 0;
+  double aicc = 0.0, bic = 0.0;
+  double closure = 0.0, closure_held_out = 0.0;  ///< against the base model
+  Eigen::VectorXd parameters_log;    ///< δ ln p of the absorbed parameters (empty: base)
+  std::vector<double> chi2_history;  ///< χ² of the calibration rows at each iteration's point
+  int best_iteration = 0;
+};
+
+struct DiagnosisResult {
+  ModelGap base;
+  std::vector<nlohmann::json> breaks;  ///< per load case, the base run's summary "breaks"
+  std::vector<int> attribution_rows;   ///< rows of the base gap the attribution uses
+  std::vector<std::string> absorb_labels, effect_names;
+  std::vector<std::string> effect_notes;  ///< per effect: why it does not apply ("" if it does)
+  Attribution attribution;
+  std::vector<ModelGap> confirmed;  ///< recalibrated, then with each top effect
+  /// The verdict on the models run (theory §23.5): undetermined, consistent, explained, partly
+  /// explained or unexplained, with the effect named (index in Diagnosis::effects, or −1) and
+  /// the line that says it.
+  std::string verdict;
+  int named = -1;
+  std::string verdict_text;
+  /// The held-out load cases against the recalibrated model (and the named effect's): "" when
+  /// none is held out, else whether they are within the noise, P(χ²_n > χ²_held out).
+  std::string held_out;
+  std::vector<std::string> notes;
+};
+
+struct DiagnosisControl {
+  const std::atomic<bool>* interrupt = nullptr;
+  std::function<void(const std::string& stage, int runs)> on_stage;
+  std::function<void(const study::RunRecord&, int done, int total)> on_run;
+};
+
+/// Runs the diagnosis into `out`; std::runtime_error when interrupted (run again to resume) or
+/// when the base model's runs fail.
+DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& library,
+                              const std::filesystem::path& out, const DiagnosisControl& control);
+
+/// The displacement and force of a run's curve.csv (rows whose displacement does not increase are
+/// skipped); false when the file is missing or has fewer than 2 rows.
+bool read_run_curve(const std::filesystem::path& folder, std::vector<double>& displacement,
+                    std::vector<double>& force);
+
+}  // namespace stalk::diagnose

@@ -1,0 +1,4 @@
+test: tension
+displacement_unit: mm
+force_unit: N
+specimens: []

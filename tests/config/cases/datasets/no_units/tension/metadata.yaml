@@ -1,0 +1,4 @@
+test: tension
+force_unit: N
+specimens:
+  - {id: S1, curve: S1.csv}

@@ -1,0 +1,117 @@
+// `stalk diagnose` end to end on a dataset made in the test from the model itself with one
+// effect the diagnosis model lacks: a fixture compliance of 3 µm/N in series with a coarse
+// tomato stalk in tension and axial compression, three specimens per test of different
+// diameters (10.3, 9.7 and 10 mm) and bond-stiffness scatter. The diagnosis must flag the gap,
+// rank fixture_compliance first, estimate its strength (the recalibrated one within 15 %), and
+// the model recalibrated with it must close more of the gap than recalibration alone, so that
+// the verdict is "explained" by it.
+#include <cstdlib>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "diagnose/effects.h"
+#include "diagnose/runner.h"
+#include "support.h"
+
+namespace stalk::test {
+namespace {
+
+constexpr const char* kCoarse =
+    " --set 'specimen.particle.radius=1.0 mm' --set 'specimen.particle.contact_radius=1.2 mm'";
+
+/// One load case's replicates through a compliance of 3 µm/N, to the machine's 3 mm stop, and
+/// their metadata.
+void make_case(const std::filesystem::path& work, const std::filesystem::path& data,
+               const std::string& test, const std::string& stop) {
+  std::filesystem::create_directories(data / test);
+  std::ofstream meta(data / test / "metadata.yaml");
+  meta << "test: " << test << "\ndisplacement_unit: mm\nforce_unit: N\nspecimens:\n";
+  const double diameters[] = {10.3, 9.7, 10.0};
+  for (int k = 0; k < 3; ++k) {
+    const auto run = work / fmt::format("{}{}", test, k);
+    const std::string cmd = fmt::format(
+        "{} {} --out {} --quiet --no-frames{} --set 'stop.displacement={}' --set "
+        "'specimen.outline.diameter={} mm' --set specimen.bonds.scatter.stiffness_range=0.1 "
+        "--set specimen.bonds.scatter.seed={} > /dev/null 2>&1",
+        STALK_BINARY, test, run.string(), kCoarse, stop, diameters[k], k + 1);
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::vector<double> d, f, d2, f2;
+    REQUIRE(diagnose::read_run_curve(run, d, f));
+    diagnose::compliant_curve(d, f, 3.0 * diagnose::kComplianceUnit, d2, f2);
+    while (d2.back() > 3e-3)  // the machine's stop
+      d2.pop_back(), f2.pop_back();
+    std::ofstream csv(data / test / fmt::format("S{}.csv", k));
+    csv << "displacement,force\n";
+    for (std::size_t r = 0; r < d2.size(); ++r)
+      csv << fmt::format("{:.6f},{:.6f}\n", 1e3 * d2[r], f2[r]);
+    meta << fmt::format("  - {{id: S{0}, curve: S{0}.csv, diameter: {1} mm}}\n", k, diameters[k]);
+  }
+}
+
+TEST_CASE("a diagnosis names the fixture compliance its data were made with", "[diagnose][slow]") {
+  const auto out = fresh_folder("diagnose_recovery");
+  make_case(out, out / "data", "tension", "3 mm");
+  make_case(out, out / "data", "compress", "3 mm");
+  {
+    std::ofstream diag(out / "diag.yaml");
+    diag << "name: recovery\ndataset: data\nset:\n"
+            "  - 'specimen.particle.radius=1.0 mm'\n"
+            "  - 'specimen.particle.contact_radius=1.2 mm'\n"
+            "load_cases:\n"
+            "  - {data: tension, case: tension, set: ['stop.displacement=3 mm']}\n"
+            "  - {data: compress, case: compress, set: ['stop.displacement=3 mm']}\n"
+            "features: [initial_stiffness, peak_force, work_to_peak]\n"
+            "absorb:\n"
+            "  - {key: specimen.bonds.normal_stiffness}\n"
+            "  - {key: specimen.bonds.radius}\n"
+            "effects: [fixture_compliance, weak_interface, bast_core_stiffness]\n"
+            "iterations: 1\n";
+  }
+  const std::string cmd =
+      fmt::format("{} diagnose {} --out {} --quiet > {} 2>&1", STALK_BINARY,
+                  (out / "diag.yaml").string(), (out / "run").string(), (out / "log.txt").string());
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const nlohmann::json j = read_json(out / "run" / "diagnosis.json");
+  INFO(j["verdict"] << " " << j["named_effect"]);
+
+  // Where: compression, where the compliance acts, is flagged; the rows are all there.
+  const auto& rows = j["where"]["rows"];
+  CHECK(rows.size() == 6);
+  bool compress_flagged = false;
+  for (const auto& r : rows)
+    if (r["load_case"] == "compress" && r["quantity"] == "initial_stiffness")
+      compress_flagged = r["flagged"].get<bool>();
+  CHECK(compress_flagged);
+  // Which: fixture_compliance leads, with its strength near the 3 µm/N put in.
+  CHECK(j["which"]["ranking"][0] == "fixture_compliance");
+  CHECK(j["named_effect"] == "fixture_compliance");
+  CHECK(j["linear_verdict"] != "undetermined");
+  double strength = 0;
+  for (const auto& e : j["which"]["effects"])
+    if (e["effect"] == "fixture_compliance") strength = e["strength"].get<double>();
+  // The signatures' linear estimate is one finite-difference step from the base model; the
+  // recalibration steps on from it with the sensitivities run again.
+  INFO("linear estimate of the compliance " << strength << " um/N");
+  CHECK(std::abs(strength - 3.0) < 0.35 * 3.0);
+  // How far: the effect closes more of the gap than recalibration alone.
+  const auto& models = j["how_far"];
+  REQUIRE(models.size() == 2);
+  INFO("chi2 recalibrated " << models[0]["chi2"] << ", with the effect " << models[1]["chi2"]);
+  CHECK(models[1]["chi2"].get<double>() < models[0]["chi2"].get<double>());
+  const double recalibrated = models[1]["strength"].get<double>();
+  INFO("recalibrated compliance " << recalibrated << " um/N");
+  CHECK(std::abs(recalibrated - 3.0) < 0.15 * 3.0);
+  CHECK(j["verdict"] == "explained");
+  CHECK(models[1]["closure"].get<double>() > 0.9);
+  std::ifstream report(out / "run" / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  for (const char* section : {"## 1. Where the model disagrees", "## 2. Which effect explains it",
+                              "## 3. How far the gap closes", "figures/gap_heatmap.png"})
+    CHECK(md.find(section) != std::string::npos);
+  std::filesystem::remove_all(out);
+}
+
+}  // namespace
+}  // namespace stalk::test

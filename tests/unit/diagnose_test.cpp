@@ -1,0 +1,243 @@
+// The gap diagnosis checked on its own: curve features of curves whose features are known in
+// closed form, the multiple-comparison control against a hand computation, the expected range
+// of normal samples, the effects at strength zero, the fixture compliance in series, and the
+// linear attribution on problems whose answer is built in.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "diagnose/attribution.h"
+#include "diagnose/dataset.h"
+#include "diagnose/effects.h"
+#include "diagnose/features.h"
+#include "diagnose/gap.h"
+#include "support.h"
+
+namespace stalk::test {
+namespace {
+
+using namespace stalk::diagnose;
+
+/// F(δ) sampled every 0.01 mm from 0 to `end` mm (SI out).
+template <class F>
+void sample(F f, double end_mm, std::vector<double>& d, std::vector<double>& force) {
+  d.clear(), force.clear();
+  for (int k = 0; 0.01 * k <= end_mm + 1e-9; ++k)
+    d.push_back(1e-5 * k), force.push_back(f(0.01 * k));
+}
+
+TEST_CASE("features of a linear rise, a linear fall and a plateau", "[diagnose]") {
+  // 100 N/mm to 100 N at 1 mm, falling at 80 N/mm to 20 N at 2 mm, then 20 N to 3 mm.
+  std::vector<double> d, f;
+  sample([](double x) { return x <= 1 ? 100 * x : x <= 2 ? 100 - 80 * (x - 1) : 20.0; }, 3, d, f);
+  const FeatureValues v = curve_features(d, f);
+  STALK_CHECK_REL(v[initial_stiffness], 1e5, 1e-9);
+  STALK_CHECK_REL(v[onset_force], 100, 1e-12);  // the rise never leaves its line
+  STALK_CHECK_REL(v[peak_force], 100, 1e-12);
+  STALK_CHECK_REL(v[peak_displacement], 1e-3, 1e-9);
+  STALK_CHECK_REL(v[work_to_peak], 0.05, 1e-9);
+  // Failure at the first row with F ≤ 30 N: 1.88 mm (F = 29.6 N); W = 0.05 + ∫₁^1.88 F.
+  STALK_CHECK_REL(v[work_to_failure], 0.05 + (100 * 0.88 - 40 * 0.88 * 0.88) * 1e-3, 1e-9);
+  STALK_CHECK_REL(v[post_peak_slope], -8e4, 1e-9);
+  STALK_CHECK_REL(v[residual_force], 20, 1e-12);
+  CHECK(v[load_drops] == 1);
+}
+
+TEST_CASE("the onset of non-linearity is where the curve leaves its initial line", "[diagnose]") {
+  // Linear at 100 N/mm to 0.6 mm, then F = 60 + 100 u − 250 u² (u = δ − 0.6 mm): peak 70 N at
+  // 0.8 mm; it leaves the line by 250 u² > 0.05 · 70 N first at u = 0.12 (row 0.72 mm).
+  std::vector<double> d, f;
+  sample(
+      [](double x) {
+        return x <= 0.6 ? 100 * x : 60 + 100 * (x - 0.6) - 250 * (x - 0.6) * (x - 0.6);
+      },
+      0.8, d, f);
+  const FeatureValues v = curve_features(d, f);
+  STALK_CHECK_REL(v[initial_stiffness], 1e5, 1e-9);
+  STALK_CHECK_REL(v[peak_force], 70, 1e-12);
+  STALK_CHECK_REL(v[onset_force], 60 + 12 - 3.6, 1e-9);
+  // A curve that ends at its peak has no post-peak part: those features are absent.
+  CHECK(std::isnan(v[post_peak_slope]));
+  CHECK(std::isnan(v[residual_force]));
+  CHECK_THROWS(curve_features({0.0, 0.0}, {1.0, 2.0}));
+}
+
+TEST_CASE("Benjamini-Hochberg and Holm against a hand computation", "[diagnose]") {
+  // p = 0.01, 0.04, 0.03, 0.5 (m = 4). BH: q = 0.04, 0.0533, 0.0533, 0.5. Holm: 0.04, 0.09,
+  // 0.09, 0.5 (0.08 raised to the 0.09 before it).
+  std::vector<GapRow> rows(4);
+  const double p[] = {0.01, 0.04, 0.03, 0.5};
+  for (int k = 0; k < 4; ++k)
+    rows[static_cast<std::size_t>(k)].p = p[k];
+  control_rows(rows, Control::benjamini_hochberg, 0.05);
+  STALK_CHECK_REL(rows[0].controlled, 0.04, 1e-12);
+  STALK_CHECK_REL(rows[1].controlled, 4 * 0.04 / 3, 1e-12);
+  STALK_CHECK_REL(rows[2].controlled, 4 * 0.04 / 3, 1e-12);
+  STALK_CHECK_REL(rows[3].controlled, 0.5, 1e-12);
+  CHECK(rows[0].flagged);
+  CHECK_FALSE(rows[1].flagged);
+  control_rows(rows, Control::holm, 0.05);
+  STALK_CHECK_REL(rows[0].controlled, 0.04, 1e-12);
+  STALK_CHECK_REL(rows[2].controlled, 0.09, 1e-12);
+  STALK_CHECK_REL(rows[1].controlled, 0.09, 1e-12);
+  STALK_CHECK_REL(rows[3].controlled, 0.5, 1e-12);
+}
+
+TEST_CASE("z, closure and the information criteria", "[diagnose]") {
+  std::vector<GapRow> rows(1);
+  rows[0].measured = 100, rows[0].measured_sd = 10, rows[0].n = 4, rows[0].simulated = 110;
+  score_rows(rows);
+  STALK_CHECK_REL(rows[0].se, 5, 1e-12);
+  STALK_CHECK_REL(rows[0].z, 2, 1e-12);
+  STALK_CHECK_REL(rows[0].p, 0.0455002638963584, 1e-9);  // 2 (1 − Φ(2))
+  STALK_CHECK_REL(rows[0].relative_error, 0.1, 1e-12);
+  STALK_CHECK_REL(closure(30, 10, 10), 1.0, 1e-12);
+  STALK_CHECK_REL(closure(30, 20, 10), 0.5, 1e-12);
+  CHECK(std::isnan(closure(8, 4, 10)));  // within the floor: nothing to close
+  STALK_CHECK_REL(aicc(10, 2, 10), 10 + 4 + 12.0 / 7, 1e-12);
+  STALK_CHECK_REL(bic(10, 2, 10), 10 + 2 * std::log(10.0), 1e-12);
+  STALK_CHECK_REL(chi_square_tail(3.841458820694124, 1), 0.05, 1e-9);
+}
+
+TEST_CASE("the expected range of normal samples", "[diagnose]") {
+  STALK_CHECK_REL(expected_normal_range(2), 2 / std::sqrt(M_PI), 1e-3);  // 1.128
+  STALK_CHECK_REL(expected_normal_range(10), 3.078, 1e-12);
+  // Beyond the table the approximation continues it smoothly (d₂(25) = 3.931 in the tables).
+  STALK_CHECK_REL(expected_normal_range(25), 3.931, 0.01);
+}
+
+TEST_CASE("every effect at strength zero is the base model", "[diagnose]") {
+  specimen::SpecimenSpec sp;
+  sp.length = 0.08;
+  sp.layers = {{"bast", 0, 1}, {"core", 1, 1}};
+  sp.bonds.normal_stiffness = 1e10, sp.bonds.shear_stiffness = 8e9;
+  sp.bonds.critical_normal_stress = 2e7, sp.bonds.critical_shear_stress = 2e7;
+  sp.bonds.radius = 1e-3;
+  sp.families = {{"bast-bast", {0, 0}, {}}, {"core-core", {1, 1}, {}}, {"bast-core", {0, 1}, {}}};
+  specimen::NodeSpec node;
+  node.position = 0.02, node.length = 0.006;
+  sp.nodes = {node};
+  sp.outline.diameter_x = sp.outline.diameter_y = 0.01;
+  const BaseModel base{&sp, 0.04, 0.0};
+  for (const EffectInfo& e : effect_library()) {
+    INFO(e.name);
+    std::string why;
+    const auto zero = effect_overrides(e, 0.0, base, why);
+    REQUIRE(zero);
+    CHECK(zero->empty());
+    if (e.kind == EffectKind::overrides) {
+      const auto on = effect_overrides(e, e.reference, base, why);
+      REQUIRE(on);
+      CHECK_FALSE(on->empty());
+    }
+  }
+  std::string why;
+  const auto weak = effect_overrides(*find_effect("weak_interface"), 0.5, base, why);
+  REQUIRE(weak);
+  CHECK(weak->front() == "specimen.bonds.families[2].normal_stiffness=5000000000 N/m^3");
+  const auto node_moved = effect_overrides(*find_effect("node_at_load"), 1.0, base, why);
+  CHECK(node_moved->front() == "specimen.nodes[0].position=40 mm");
+  sp.nodes.clear();
+  CHECK_FALSE(effect_overrides(*find_effect("node_at_load"), 1.0, base, why));
+  CHECK(why == "the specimen has no node");
+}
+
+TEST_CASE("the Weibull modulus of a coefficient of variation", "[diagnose]") {
+  // CV(m) = √(Γ(1 + 2/m)/Γ(1 + 1/m)² − 1): m = 10 gives 0.120310, m = 3 gives 0.363447.
+  STALK_CHECK_REL(weibull_modulus_for_cv(0.1203102189311583), 10, 1e-6);
+  STALK_CHECK_REL(weibull_modulus_for_cv(0.36344650325229244), 3, 1e-6);
+}
+
+TEST_CASE("a compliance in series with a linear specimen", "[diagnose]") {
+  // k in series with 1/c: k' = k/(1 + c k). k = 1e5 N/m, c = 5e-6 m/N: k' = 1e5/1.5.
+  std::vector<double> d, f, d2, f2;
+  sample([](double x) { return 100 * x; }, 1, d, f);
+  compliant_curve(d, f, 5e-6, d2, f2);
+  STALK_CHECK_REL(curve_features(d2, f2)[initial_stiffness], 1e5 / 1.5, 1e-9);
+  // A load drop faster than 1/c springs back at a standing machine: those rows go.
+  compliant_curve({0, 1e-3, 1.01e-3}, {0, 100, 10}, 5e-6, d2, f2);
+  CHECK(d2.size() == 2);
+}
+
+/// A linear problem with a known answer: N quantities, 2 base parameters, 3 effects.
+struct Problem {
+  Eigen::MatrixXd j, s;
+  std::vector<EffectRange> ranges{3, EffectRange{-10, 10, true}};
+  Problem() {
+    std::mt19937 rng(42);
+    std::normal_distribution<double> g;
+    j.resize(12, 2), s.resize(12, 3);
+    for (int i = 0; i < 12; ++i) {
+      for (int k = 0; k < 2; ++k)
+        j(i, k) = 3 * g(rng);
+      for (int k = 0; k < 3; ++k)
+        s(i, k) = 3 * g(rng);
+    }
+  }
+};
+
+TEST_CASE("the attribution names the effect built into the residual", "[diagnose]") {
+  const Problem pb;
+  Eigen::VectorXd b(2);
+  b << 0.3, -0.2;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  Eigen::VectorXd noise(12);
+  for (int i = 0; i < 12; ++i)
+    noise(i) = g(rng);
+  SECTION("an effect at strength 2 on top of a base offset") {
+    const Eigen::VectorXd r = pb.j * b + pb.s.col(1) * 2.0 + 0.1 * noise;
+    const Attribution a = attribute(r, pb.j, pb.s, pb.ranges, 0.05);
+    CHECK(a.rank == 2);
+    CHECK(a.verdict == "explained");
+    CHECK(a.best == 1);
+    CHECK(a.ranking.front() == 1);
+    CHECK(std::abs(a.scores[1].strength - 2.0) < 0.1);
+    CHECK(a.scores[1].match > 0.99);
+    // The step that goes with it recovers the base offset.
+    const Eigen::VectorXd step = a.step_with(1, a.scores[1].strength);
+    CHECK(std::abs(step(0) - 0.3) < 0.05);
+    CHECK(std::abs(step(1) + 0.2) < 0.05);
+  }
+  SECTION("a base offset alone is consistent once recalibrated") {
+    const Eigen::VectorXd r = pb.j * b + 0.5 * noise;
+    const Attribution a = attribute(r, pb.j, pb.s, pb.ranges, 0.05);
+    CHECK(a.verdict == "consistent");
+    CHECK(a.best == -1);
+    CHECK(a.chi2_recalibrated < a.chi2_base);
+  }
+  SECTION("a gap no candidate has is unexplained") {
+    // A residual orthogonal to the base and to every signature.
+    Eigen::MatrixXd all(12, 5);
+    all << pb.j, pb.s;
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(all);
+    const Eigen::MatrixXd q = qr.householderQ();
+    const Eigen::VectorXd r = 8.0 * q.col(7);
+    const Attribution a = attribute(r, pb.j, pb.s, pb.ranges, 0.05);
+    CHECK(a.verdict == "unexplained");
+    for (const EffectScore& s : a.scores)
+      CHECK(s.delta_chi2 < 1e-9);
+  }
+  SECTION("a one-sided effect cannot explain a residual of the other sign") {
+    std::vector<EffectRange> ranges = pb.ranges;
+    ranges[1] = {0, 10, true};
+    const Eigen::VectorXd r = pb.s.col(1) * -2.0;
+    const Attribution a = attribute(r, pb.j, pb.s, ranges, 0.05);
+    CHECK(a.scores[1].strength == 0.0);
+    CHECK(a.scores[1].at_bound);
+    CHECK(a.scores[1].delta_chi2 == 0.0);
+  }
+  SECTION("an effect the base parameters absorb is not identifiable") {
+    Eigen::MatrixXd s = pb.s;
+    s.col(2) = pb.j.col(0) * 2.0;
+    const Attribution a = attribute(pb.j * b, pb.j, s, pb.ranges, 0.05);
+    CHECK_FALSE(a.scores[2].applies);
+    // Confusion is symmetric with ones on the diagonal of the effects that apply.
+    CHECK(a.confusion(0, 0) == Approx(1.0));
+    CHECK(a.confusion(0, 1) == Approx(a.confusion(1, 0)));
+  }
+}
+
+}  // namespace
+}  // namespace stalk::test
