@@ -223,8 +223,10 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
         res.verdict = "unexplained";
         res.verdict_text = fmt::format(
             "unexplained: the recalibrated model misses the calibration rows (χ² {:.2f} over {} "
-            "rows, p = {:.2g}) and no effect tried removes significantly more",
-            recal.chi2, recal.n, p0);
+            "rows, p = {:.2g}) and {}",
+            recal.chi2, recal.n, p0,
+            res.confirmed.size() > 1 ? "no effect tried removes significantly more"
+                                     : "no effect was tried (confirm_effects: 0)");
       }
     }
   }

@@ -16,6 +16,7 @@ load_cases:
   - {data: tension, case: tension,
      set: ["stop.displacement=160 mm", "speed=1 m/s", "stop.drop_to=0.9"]}
 iterations: 0
+confirm_effects: 0            # the linear ranking only: see docs/validation.md
 absorb:                       # the paper's significant factors, K, G and H
   - {key: specimen.bonds.normal_stiffness}
   - {key: specimen.bonds.shear_stiffness}
