@@ -150,7 +150,7 @@ DatasetCase read_case(const std::filesystem::path& folder, const FeatureOptions&
       m.name = fi.name, m.unit = fi.unit, m.origin = "curves";
       for (const SpecimenRecord& sp : c.specimens) {
         m.values.push_back(sp.features[static_cast<std::size_t>(k)]);
-        if (!std::isfinite(m.values.back())) m.ids.push_back(sp.id);
+        if (!std::isfinite(m.values.back())) m.missing_ids.push_back(sp.id);
       }
       const Stats st = stats(m.values);
       m.mean = st.mean, m.sd = st.sd, m.n = st.n;

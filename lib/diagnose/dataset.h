@@ -43,11 +43,11 @@ struct Measured {
   std::string name;  ///< feature ("peak_force") or flat test result ("shear.strength")
   std::string unit;  ///< SI symbol
   double mean = 0.0;
-  double sd = 0.0;               ///< NaN when the source gives none
-  int n = 0;                     ///< replicates (0: not given)
-  std::string origin;            ///< "curves", or the summary's source
-  std::vector<double> values;    ///< per replicate (curves only; NaN: absent in that one)
-  std::vector<std::string> ids;  ///< the replicates lacking it (curves only)
+  double sd = 0.0;                       ///< NaN when the source gives none
+  int n = 0;                             ///< replicates (0: not given)
+  std::string origin;                    ///< "curves", or the summary's source
+  std::vector<double> values;            ///< per replicate (curves only; NaN: absent in that one)
+  std::vector<std::string> missing_ids;  ///< the replicates lacking it (curves only)
 };
 
 struct DatasetCase {

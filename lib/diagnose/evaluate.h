@@ -23,7 +23,6 @@ class Evaluator {
   Evaluator(const Diagnosis& d, const material::Library& library);
 
   const Diagnosis& diagnosis() const { return d_; }
-  const material::Library& library() const { return library_; }
   int n_cases() const { return static_cast<int>(d_.cases.size()); }
   std::size_t n_replicates() const { return n_rep_; }
 

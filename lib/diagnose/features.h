@@ -42,20 +42,18 @@ struct FeatureInfo {
   const char* name;   ///< as datasets and reports name it
   const char* unit;   ///< SI symbol
   const char* phase;  ///< elastic, pre-peak, post-peak
-  double to_display;  ///< factor from SI to the report's unit
-  const char* display_unit;
 };
 
 inline constexpr std::array<FeatureInfo, n_features> kFeatures{{
-    {"initial_stiffness", "N/m", "elastic", 1e-3, "N/mm"},
-    {"onset_force", "N", "elastic", 1.0, "N"},
-    {"peak_force", "N", "pre-peak", 1.0, "N"},
-    {"peak_displacement", "m", "pre-peak", 1e3, "mm"},
-    {"work_to_peak", "J", "pre-peak", 1e3, "mJ"},
-    {"work_to_failure", "J", "post-peak", 1e3, "mJ"},
-    {"post_peak_slope", "N/m", "post-peak", 1e-3, "N/mm"},
-    {"residual_force", "N", "post-peak", 1.0, "N"},
-    {"load_drops", "", "post-peak", 1.0, ""},
+    {"initial_stiffness", "N/m", "elastic"},
+    {"onset_force", "N", "elastic"},
+    {"peak_force", "N", "pre-peak"},
+    {"peak_displacement", "m", "pre-peak"},
+    {"work_to_peak", "J", "pre-peak"},
+    {"work_to_failure", "J", "post-peak"},
+    {"post_peak_slope", "N/m", "post-peak"},
+    {"residual_force", "N", "post-peak"},
+    {"load_drops", "", "post-peak"},
 }};
 
 /// The index of a feature by name, or -1.

@@ -74,10 +74,6 @@ double chi_square_tail(double x, double dof) {
   return boost::math::cdf(boost::math::complement(boost::math::chi_squared(dof), x));
 }
 
-double chi_square_critical(double a, double dof) {
-  return boost::math::quantile(boost::math::complement(boost::math::chi_squared(dof), a));
-}
-
 double aicc(double chi2, int k, int n) {
   if (n <= k + 1) return kNaN;
   return chi2 + 2.0 * k + 2.0 * k * (k + 1) / static_cast<double>(n - k - 1);

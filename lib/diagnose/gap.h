@@ -48,8 +48,6 @@ double chi_square(const std::vector<GapRow>& rows, bool held_out, int& n);
 
 /// P(χ²_ν > x).
 double chi_square_tail(double x, double dof);
-/// The χ²_ν quantile exceeded with probability a.
-double chi_square_critical(double a, double dof);
 
 /// AICc = χ² + 2k + 2k(k + 1)/(n − k − 1) (NaN when n ≤ k + 1) and BIC = χ² + k ln n of a
 /// Gaussian likelihood with known SEs (the constant dropped).

@@ -210,12 +210,13 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
   for (const DiagnosisCase& c : d.cases) {
     const DatasetCase& data = *d.dataset.find(c.data);
     for (const Measured& m : data.measured)
-      if (!m.ids.empty() &&
+      if (!m.missing_ids.empty() &&
           std::find(c.quantities.begin(), c.quantities.end(), m.name) != c.quantities.end())
         md += fmt::format(
             "- {}: {} is absent in {} of {} replicates ({}): its mean is over the "
             "others.\n",
-            c.data, m.name, m.ids.size(), data.specimens.size(), fmt::join(m.ids, ", "));
+            c.data, m.name, m.missing_ids.size(), data.specimens.size(),
+            fmt::join(m.missing_ids, ", "));
   }
   HeatMap h;
   h.title = "gap of the base model (z)";
