@@ -256,6 +256,9 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
             d.effects[static_cast<std::size_t>(g->effect)]->kind == EffectKind::curve_transform) {
           std::vector<double> d2, f2;
           compliant_curve(dd, ff, g->strength * kComplianceUnit, d2, f2);
+          // The machine stops where the run stopped (its stop displacement), as evaluated.
+          while (d2.size() > 2 && d2.back() > dd.back())
+            d2.pop_back(), f2.pop_back();
           dd = d2, ff = f2;
         }
         o.model_labels.push_back(g->label), o.model_d.push_back(dd), o.model_f.push_back(ff);
