@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -119,13 +120,13 @@ DatasetCase read_case(const std::filesystem::path& folder, const FeatureOptions&
       s.fail("curve", "expected the curve file " + sp.curve.string() + ", which does not exist");
     if (!listed.insert(std::filesystem::weakly_canonical(sp.curve).string()).second)
       s.fail("curve", "expected each curve once: another specimen names " + s.text("curve"));
-    for (const char* key : {"diameter", "wall", "moisture", "speed"})
+    const std::pair<const char*, std::optional<double>*> fields[] = {{"diameter", &sp.diameter},
+                                                                     {"wall", &sp.wall},
+                                                                     {"moisture", &sp.moisture},
+                                                                     {"speed", &sp.speed}};
+    for (const auto& [key, field] : fields)
       if (s.has(key)) {
-        const double v = s.number(key);
-        (key[0] == 'd'   ? sp.diameter
-         : key[0] == 'w' ? sp.wall
-         : key[0] == 'm' ? sp.moisture
-                         : sp.speed) = v;
+        *field = s.number(key);
       }
     sp.section = s.maybe_text("section").value_or("");
     read_curve(sp.curve, ds, fs, s.location_of("curve"), sp);

@@ -158,13 +158,11 @@ std::optional<std::vector<std::string>> effect_overrides(const EffectInfo& e, do
       dx /= (1 - s), dy *= (1 - s);
     else
       end *= (1 - s);
-    out.push_back(
-        fmt::format("specimen.outline={{shape: ellipse, diameter_x: {}, diameter_y: {}, "
-                    "end_scale: {:.10g}}}",
-                    length(dx), length(dy), end));
-    if (name == "taper" && o.shape == specimen::Shape::circle)
-      out.back() = fmt::format(
-          "specimen.outline={{shape: circle, diameter: {}, end_scale: {:.10g}}}", length(dx), end);
+    const bool circle = name == "taper" && o.shape == specimen::Shape::circle;
+    const std::string size = circle ? "shape: circle, diameter: " + length(dx)
+                                    : fmt::format("shape: ellipse, diameter_x: {}, diameter_y: {}",
+                                                  length(dx), length(dy));
+    out.push_back(fmt::format("specimen.outline={{{}, end_scale: {:.10g}}}", size, end));
     return out;
   }
   throw std::logic_error("effect without overrides: " + name);

@@ -92,7 +92,7 @@ std::vector<double> Evaluator::run_values(int c, const std::filesystem::path& di
   const DiagnosisCase& dc = d_.cases[static_cast<std::size_t>(c)];
   std::vector<double> out(dc.quantities.size(), kNaN);
   std::vector<double> disp, force;
-  if (!read_run_curve(dir, disp, force)) return out;
+  if (!loadcase::read_curve_file(dir, disp, force)) return out;
   std::vector<std::pair<std::string, double>> flat;
   if (compliance > 0 || rederive) {
     std::vector<double> d2, f2;

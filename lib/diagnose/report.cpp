@@ -6,6 +6,7 @@
 
 #include "diagnose/charts.h"
 #include "io/atomic_file.h"
+#include "loadcase/curve_file.h"
 
 namespace stalk::diagnose {
 namespace {
@@ -251,7 +252,7 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
       models.push_back(&g);
     for (const ModelGap* g : models) {
       std::vector<double> dd, ff;
-      if (c < g->runs.size() && read_run_curve(g->runs[c], dd, ff)) {
+      if (c < g->runs.size() && loadcase::read_curve_file(g->runs[c], dd, ff)) {
         if (g->effect >= 0 &&
             d.effects[static_cast<std::size_t>(g->effect)]->kind == EffectKind::curve_transform) {
           std::vector<double> d2, f2;

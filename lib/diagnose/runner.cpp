@@ -1,9 +1,7 @@
 #include "diagnose/runner.h"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -13,11 +11,6 @@
 #include "loadcase/curve_file.h"
 
 namespace stalk::diagnose {
-
-bool read_run_curve(const std::filesystem::path& folder, std::vector<double>& d,
-                    std::vector<double>& f) {
-  return loadcase::read_curve_file(folder, d, f);
-}
 
 DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& library,
                               const std::filesystem::path& out, const DiagnosisControl& control) {

@@ -73,9 +73,4 @@ struct DiagnosisControl {
 DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& library,
                               const std::filesystem::path& out, const DiagnosisControl& control);
 
-/// The displacement and force of a run's curve.csv (rows whose displacement does not increase are
-/// skipped); false when the file is missing or has fewer than 2 rows.
-bool read_run_curve(const std::filesystem::path& folder, std::vector<double>& displacement,
-                    std::vector<double>& force);
-
 }  // namespace stalk::diagnose

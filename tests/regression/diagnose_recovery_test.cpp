@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "diagnose/effects.h"
-#include "diagnose/runner.h"
+#include "loadcase/curve_file.h"
 #include "support.h"
 
 namespace stalk::test {
@@ -38,7 +38,7 @@ void make_case(const std::filesystem::path& work, const std::filesystem::path& d
         STALK_BINARY, test, run.string(), kCoarse, stop, diameters[k], k + 1);
     REQUIRE(std::system(cmd.c_str()) == 0);
     std::vector<double> d, f, d2, f2;
-    REQUIRE(diagnose::read_run_curve(run, d, f));
+    REQUIRE(loadcase::read_curve_file(run, d, f));
     diagnose::compliant_curve(d, f, 3.0 * diagnose::kComplianceUnit, d2, f2);
     while (d2.back() > 3e-3)  // the machine's stop
       d2.pop_back(), f2.pop_back();
