@@ -59,7 +59,10 @@ void release_interrupt() {
 }
 
 void print_stage(const std::string& stage, int runs) {
-  std::cout << fmt::format("{}: {} runs\n", stage, runs) << std::flush;
+  if (runs < 0)
+    std::cout << stage << "\n" << std::flush;
+  else
+    std::cout << fmt::format("{}: {} runs\n", stage, runs) << std::flush;
 }
 
 std::function<void(const study::RunRecord&, int, int)> run_printer(bool quiet) {

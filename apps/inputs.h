@@ -42,6 +42,7 @@ void release_interrupt();
 
 /// The progress lines of a command that runs studies in stages (calibrate, diagnose): a line
 /// per stage, and one per run unless `quiet`.
+/// A stage line: "stage: N runs", or the stage alone for runs < 0.
 void print_stage(const std::string& stage, int runs);
 std::function<void(const study::RunRecord&, int, int)> run_printer(bool quiet);
 

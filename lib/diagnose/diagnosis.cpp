@@ -152,7 +152,7 @@ double base_value(const Diagnosis& d, int c, const std::string& key,
   return q.value;
 }
 
-Diagnosis read_diagnosis(const config::Document& doc, const material::Library& library) {
+Diagnosis read_diagnosis_model(const config::Document& doc, const material::Library& library) {
   const config::Reader r(doc, diagnosis_schema());
   Diagnosis d;
   d.name = r.text("name");
@@ -172,13 +172,6 @@ Diagnosis read_diagnosis(const config::Document& doc, const material::Library& l
     d.replicate_values = rep.text_list("values");
     if (d.replicate_values.empty()) rep.fail("values", "expected at least one value");
   }
-  const std::filesystem::path data = d.folder / r.text("dataset");
-  if (!std::filesystem::is_directory(data))
-    r.fail("dataset", "expected a dataset folder, found no folder at " + data.string());
-  d.dataset = read_dataset(data, d.feature_options);
-
-  const std::vector<std::string> wanted =
-      r.has("features") ? r.text_list("features") : std::vector<std::string>{};
   const std::vector<config::Reader> cases = r.list("load_cases");
   if (cases.empty()) r.fail("load_cases", "expected at least one load case");
   for (const config::Reader& c : cases) {
@@ -186,14 +179,6 @@ Diagnosis read_diagnosis(const config::Document& doc, const material::Library& l
     dc.data = c.text("data"), dc.load_case = c.text("case");
     dc.set = c.has("set") ? c.text_list("set") : std::vector<std::string>{};
     dc.held_out = c.boolean("held_out");
-    const DatasetCase* dcase = d.dataset.find(dc.data);
-    if (dcase == nullptr) {
-      std::string names;
-      for (const DatasetCase& k : d.dataset.cases)
-        names += (names.empty() ? "" : ", ") + k.name;
-      c.fail("data",
-             fmt::format("expected a load case of the dataset ({}), found '{}'", names, dc.data));
-    }
     for (const DiagnosisCase& other : d.cases)
       if (other.data == dc.data) c.fail("data", "the dataset's " + dc.data + " is paired twice");
     d.cases.push_back(dc);
@@ -203,29 +188,9 @@ Diagnosis read_diagnosis(const config::Document& doc, const material::Library& l
                                      std::max<std::size_t>(1, d.replicate_values.size())];
     study::check_run(one, run, library);
     const loadcase::LoadCase lc = study::read_run(one, run, library);
-    if (lc.kind->name != dcase->test)
-      c.fail("case", fmt::format("the dataset's {} holds {} tests but load case '{}' is a {} test",
-                                 dc.data, dcase->test, dc.load_case, lc.kind->name));
-    const std::vector<std::string> results = calibrate::result_names(lc);
-    for (const Measured& m : dcase->measured) {
-      if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), m.name) == wanted.end())
-        continue;
-      if (feature_index(m.name) < 0 &&
-          std::find(results.begin(), results.end(), m.name) == results.end())
-        throw base::InputError(
-            {(dcase->folder / "metadata.yaml").string()}, "feature",
-            fmt::format("expected a curve feature or a result of the {} test ({}), found '{}'",
-                        lc.kind->name, fmt::join(results, ", "), m.name));
-      d.cases.back().quantities.push_back(m.name);
-    }
-    if (d.cases.back().quantities.empty())
-      c.fail("data", "expected at least one quantity of `features` measured in " + dc.data);
+    d.cases.back().test = lc.kind->name;
+    d.cases.back().results = calibrate::result_names(lc);
   }
-  for (const std::string& w : wanted)
-    if (std::none_of(d.cases.begin(), d.cases.end(), [&](const DiagnosisCase& c) {
-          return std::find(c.quantities.begin(), c.quantities.end(), w) != c.quantities.end();
-        }))
-      r.fail("features", fmt::format("no load case of the dataset measures '{}'", w));
   if (std::all_of(d.cases.begin(), d.cases.end(), [](const auto& c) { return c.held_out; }))
     r.fail("load_cases", "expected at least one load case not held out");
 
@@ -266,6 +231,53 @@ Diagnosis read_diagnosis(const config::Document& doc, const material::Library& l
     for (const EffectInfo& e : effect_library())
       d.effects.push_back(&e);
   }
+  return d;
+}
+
+Diagnosis read_diagnosis(const config::Document& doc, const material::Library& library) {
+  const config::Reader r(doc, diagnosis_schema());
+  const std::filesystem::path data = doc.folder() / r.text("dataset");
+  if (!std::filesystem::is_directory(data))
+    r.fail("dataset", "expected a dataset folder, found no folder at " + data.string());
+  Diagnosis d = read_diagnosis_model(doc, library);
+  d.dataset = read_dataset(data, d.feature_options);
+
+  const std::vector<std::string> wanted =
+      r.has("features") ? r.text_list("features") : std::vector<std::string>{};
+  const std::vector<config::Reader> cases = r.list("load_cases");
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const config::Reader& c = cases[i];
+    DiagnosisCase& dc = d.cases[i];
+    const DatasetCase* dcase = d.dataset.find(dc.data);
+    if (dcase == nullptr) {
+      std::string names;
+      for (const DatasetCase& k : d.dataset.cases)
+        names += (names.empty() ? "" : ", ") + k.name;
+      c.fail("data",
+             fmt::format("expected a load case of the dataset ({}), found '{}'", names, dc.data));
+    }
+    if (dc.test != dcase->test)
+      c.fail("case", fmt::format("the dataset's {} holds {} tests but load case '{}' is a {} test",
+                                 dc.data, dcase->test, dc.load_case, dc.test));
+    for (const Measured& m : dcase->measured) {
+      if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), m.name) == wanted.end())
+        continue;
+      if (feature_index(m.name) < 0 &&
+          std::find(dc.results.begin(), dc.results.end(), m.name) == dc.results.end())
+        throw base::InputError(
+            {(dcase->folder / "metadata.yaml").string()}, "feature",
+            fmt::format("expected a curve feature or a result of the {} test ({}), found '{}'",
+                        dc.test, fmt::join(dc.results, ", "), m.name));
+      dc.quantities.push_back(m.name);
+    }
+    if (dc.quantities.empty())
+      c.fail("data", "expected at least one quantity of `features` measured in " + dc.data);
+  }
+  for (const std::string& w : wanted)
+    if (std::none_of(d.cases.begin(), d.cases.end(), [&](const DiagnosisCase& c) {
+          return std::find(c.quantities.begin(), c.quantities.end(), w) != c.quantities.end();
+        }))
+      r.fail("features", fmt::format("no load case of the dataset measures '{}'", w));
   return d;
 }
 

@@ -34,6 +34,8 @@ struct DiagnosisCase {
   std::vector<std::string> set;
   bool held_out = false;
   std::vector<std::string> quantities;  ///< measured names compared in it
+  std::string test;                     ///< the model's test kind (shear, tension, ...)
+  std::vector<std::string> results;     ///< the results its test derives
 };
 
 struct AbsorbParameter {
@@ -60,6 +62,10 @@ struct Diagnosis {
   int workers = 0;
   FeatureOptions feature_options;
 };
+
+/// Reads a diagnosis' model alone: its load cases (each read and checked with its overrides),
+/// base parameters and effects; no dataset is read and no case has quantities yet.
+Diagnosis read_diagnosis_model(const config::Document& doc, const material::Library& library);
 
 /// Reads a diagnosis and its dataset and checks every load case with its overrides (nothing
 /// runs): a dataset load case the diagnosis pairs with a model of another test, a quantity

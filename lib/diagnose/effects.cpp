@@ -168,14 +168,21 @@ std::optional<std::vector<std::string>> effect_overrides(const EffectInfo& e, do
   throw std::logic_error("effect without overrides: " + name);
 }
 
-void compliant_curve(const std::vector<double>& d, const std::vector<double>& f, double c,
-                     std::vector<double>& out_d, std::vector<double>& out_f) {
+void series_curve(const std::vector<double>& d, const std::vector<double>& f,
+                  const std::function<double(double)>& extra, std::vector<double>& out_d,
+                  std::vector<double>& out_f) {
   out_d.clear(), out_f.clear();
   for (std::size_t k = 0; k < d.size(); ++k) {
-    const double x = d[k] + c * f[k];
+    const double x = d[k] + extra(f[k]);
     if (!out_d.empty() && !(x > out_d.back())) continue;
     out_d.push_back(x), out_f.push_back(f[k]);
   }
+}
+
+void compliant_curve(const std::vector<double>& d, const std::vector<double>& f, double c,
+                     std::vector<double>& out_d, std::vector<double>& out_f) {
+  series_curve(
+      d, f, [c](double force) { return c * force; }, out_d, out_f);
 }
 
 }  // namespace stalk::diagnose

@@ -21,6 +21,7 @@
 // Each has a reference strength, the step of its finite-difference signature.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,14 @@ std::optional<std::vector<std::string>> effect_overrides(const EffectInfo& e, do
 
 /// The compliance (m/N) of fixture_compliance at strength s (µm/N).
 inline constexpr double kComplianceUnit = 1e-6;
+
+/// The curve a machine records through something in series with the specimen that adds
+/// extra(F) to its displacement: δ' = δ + extra(F). Where the force falls faster than extra
+/// grows, the specimen springs back at a standing machine displacement: rows whose δ' does not
+/// pass the last kept one are dropped.
+void series_curve(const std::vector<double>& displacement, const std::vector<double>& force,
+                  const std::function<double(double)>& extra, std::vector<double>& out_displacement,
+                  std::vector<double>& out_force);
 
 /// The curve the machine records through a compliance c ≥ 0 (fixture_compliance): δ' = δ + c F.
 /// Where the force falls faster than 1/c per metre the specimen springs back at a standing

@@ -11,6 +11,41 @@
 #include "loadcase/curve_file.h"
 
 namespace stalk::diagnose {
+namespace {
+
+/// The start of a recalibration at the linear step δ ln p (clamped to |δ| ≤ ln 3, the inactive
+/// parameters left at 0).
+Eigen::VectorXd start_x(const DiagnosisResult& res, const Eigen::VectorXd& step) {
+  const auto n = static_cast<Eigen::Index>(res.active.size());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (res.active[static_cast<std::size_t>(j)] && step.size() > j)
+      x(j) = std::clamp(step(j), -std::log(3.0), std::log(3.0));
+  return x;
+}
+
+/// The recalibration with effect e at its estimated strength (its reference strength where
+/// the attribution could not estimate one).
+RecalibrationStart effect_start(const Diagnosis& d, const DiagnosisResult& res, int e) {
+  const EffectScore& s = res.attribution.scores[static_cast<std::size_t>(e)];
+  const EffectInfo& info = *d.effects[static_cast<std::size_t>(e)];
+  const double strength = s.applies && std::isfinite(s.strength) ? s.strength : info.reference;
+  return {"recalibrated + " + std::string(info.name),
+          e,
+          start_x(res, res.attribution.step_with(e, strength)),
+          strength,
+          res.active,
+          res.attribution.rank + 1};
+}
+
+}  // namespace
+
+ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
+                          const DiagnosisResult& res, int e, const std::filesystem::path& folder,
+                          const DiagnosisControl& control) {
+  const Evaluator ev(d, library);
+  return recalibrate(ev, effect_start(d, res, e), res.base, folder, control);
+}
 
 DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& library,
                               const std::filesystem::path& out, const DiagnosisControl& control) {
@@ -150,29 +185,20 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   res.attribution = attribute(resid, jac, sigm, ranges, d.alpha);
 
   // Stage 3: recalibration alone, and with each top effect, run (recalibrate.h).
-  std::vector<bool> active(static_cast<std::size_t>(n_absorb));
+  res.active.assign(static_cast<std::size_t>(n_absorb), false);
   const double largest = jac.size() > 0 ? jac.colwise().norm().maxCoeff() : 0.0;
   for (int j = 0; j < n_absorb; ++j)
-    active[static_cast<std::size_t>(j)] = jac.col(j).norm() > 1e-9 * largest && largest > 0;
-  const auto start_x = [&](const Eigen::VectorXd& step) {
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(n_absorb);
-    for (int j = 0; j < n_absorb; ++j)
-      if (active[static_cast<std::size_t>(j)] && step.size() > j)
-        x(j) = std::clamp(step(j), -std::log(3.0), std::log(3.0));
-    return x;
-  };
+    res.active[static_cast<std::size_t>(j)] = jac.col(j).norm() > 1e-9 * largest && largest > 0;
   std::vector<RecalibrationStart> starts;
-  const int rho = res.attribution.rank;
-  starts.push_back({"recalibrated", -1, start_x(res.attribution.base_step), 0.0, active, rho});
+  starts.push_back({"recalibrated", -1, start_x(res, res.attribution.base_step), 0.0, res.active,
+                    res.attribution.rank});
   int added = 0;
   for (const int e : res.attribution.ranking) {
     if (added >= d.confirm_effects) break;
     const EffectScore& s = res.attribution.scores[static_cast<std::size_t>(e)];
     if (!(s.delta_chi2 > 0)) break;
     ++added;
-    starts.push_back({"recalibrated + " + std::string(d.effects[static_cast<std::size_t>(e)]->name),
-                      e, start_x(res.attribution.step_with(e, s.strength)), s.strength, active,
-                      rho + 1});
+    starts.push_back(effect_start(d, res, e));
   }
   for (std::size_t m = 0; m < starts.size(); ++m)
     res.confirmed.push_back(recalibrate(ev, starts[m], res.base,

@@ -50,6 +50,7 @@ struct DiagnosisResult {
   std::vector<std::string> effect_notes;  ///< per effect: why it does not apply ("" if it does)
   Attribution attribution;
   std::vector<ModelGap> confirmed;  ///< recalibrated, then with each top effect
+  std::vector<bool> active;         ///< per absorbed parameter: any row feels it
   /// The verdict on the models run (theory §23.5): undetermined, consistent, explained, partly
   /// explained or unexplained, with the effect named (index in Diagnosis::effects, or −1) and
   /// the line that says it.
@@ -72,5 +73,12 @@ struct DiagnosisControl {
 /// when the base model's runs fail.
 DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& library,
                               const std::filesystem::path& out, const DiagnosisControl& control);
+
+/// Effect e (index in Diagnosis::effects) added to the model and recalibrated as stage 3 does,
+/// from the linear step with e at its estimated strength (at its reference strength where the
+/// attribution found it absorbed), into `folder`: what a user told the effect would run.
+ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
+                          const DiagnosisResult& res, int e, const std::filesystem::path& folder,
+                          const DiagnosisControl& control);
 
 }  // namespace stalk::diagnose
