@@ -13,5 +13,6 @@ void add_test_commands(CLI::App& app);
 void add_study_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_diagnose_command(CLI::App& app);
+void add_blind_test_command(CLI::App& app);
 
 }  // namespace stalk::apps

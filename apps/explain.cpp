@@ -5,6 +5,7 @@
 #include "apps/commands.h"
 #include "calibrate/calibration_schema.h"
 #include "config/schema.h"
+#include "diagnose/blind_schema.h"
 #include "diagnose/dataset_schema.h"
 #include "loadcase/load_case.h"
 #include "material/material.h"
@@ -66,7 +67,10 @@ void run_explain(const ExplainOptions& o) {
                                             "Dataset load-case metadata (metadata.yaml)")
               << "\n"
               << config::markdown_reference(diagnose::dataset_schema(),
-                                            "Dataset description (dataset.yaml)");
+                                            "Dataset description (dataset.yaml)")
+              << "\n"
+              << config::markdown_reference(diagnose::blind_test_schema(),
+                                            "Blind-test files (stalk blind-test)");
     return;
   }
   if (o.key.empty()) {

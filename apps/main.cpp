@@ -35,6 +35,7 @@ int run(int argc, char** argv) {
   apps::add_study_command(app);
   apps::add_calibrate_command(app);
   apps::add_diagnose_command(app);
+  apps::add_blind_test_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -73,8 +73,14 @@ endif()
 
 # The shipped diagnoses (the tutorial's and the real-data check) read and check: dataset,
 # model, effects (nothing runs).
-foreach(diagnosis tomato_example tomato_literature)
+foreach(diagnosis tomato_example tomato_literature tomato_blind)
   add_test(NAME docs.diagnosis_${diagnosis}_checks
            COMMAND $<TARGET_FILE:stalk> diagnose
                    "${PROJECT_SOURCE_DIR}/specimens/diagnoses/${diagnosis}.yaml" --check)
+endforeach()
+# The shipped blind tests read and check (nothing runs).
+foreach(blind tomato_blind tomato_blind_ci)
+  add_test(NAME docs.blind_${blind}_checks
+           COMMAND $<TARGET_FILE:stalk> blind-test
+                   "${PROJECT_SOURCE_DIR}/specimens/blind/${blind}.yaml" --check)
 endforeach()

@@ -14,7 +14,7 @@
 #   # spec:   PATH   optional; build PATH instead of CASE_FILE (a file that does not exist)
 #   # command: NAME  optional; the subcommand, `build` (default), `run` (CASE_FILE is a scene),
 #                    `study` (a study file), `calibrate` (a calibration file), `diagnose` (a
-#                    diagnosis file)
+#                    diagnosis file), `blind-test` (a blind-test file)
 #                    or a load test, `shear`, `bend`, `tension`, `compress` (a load case)
 #   # out:    MODE   optional; MODE is one of
 #                      file        WORK_DIR/out is created as a regular file before the run
@@ -75,8 +75,8 @@ while IFS= read -r line || [[ -n "$line" ]]; do
 done < "$case_file"
 
 case "$command" in
-  build | run | shear | bend | tension | compress | study | calibrate | diagnose) ;;
-  *) fail "unknown '# command: $command' (expected build, run, shear, bend, tension, compress, study, calibrate or diagnose)" ;;
+  build | run | shear | bend | tension | compress | study | calibrate | diagnose | blind-test) ;;
+  *) fail "unknown '# command: $command' (expected build, run, shear, bend, tension, compress, study, calibrate, diagnose or blind-test)" ;;
 esac
 [[ $have_expect -eq 1 && -n "$expect" ]] || fail "the header has no '# expect: TEXT' line"
 case "$out_mode" in

@@ -1,0 +1,187 @@
+#include "diagnose/blind.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "config/reader.h"
+#include "diagnose/blind_schema.h"
+#include "diagnose/report.h"
+
+namespace stalk::diagnose {
+namespace {
+
+/// Gauss–Newton steps of the base model's calibration to the null specimens.
+constexpr int kCalibrationIterations = 3;
+
+/// The effects named under `key`, each of the library.
+std::vector<const EffectInfo*> effect_list(const config::Reader& r, const std::string& key) {
+  std::vector<const EffectInfo*> out;
+  if (!r.has(key)) return out;
+  for (const std::string& name : r.text_list(key)) {
+    const EffectInfo* e = find_effect(name);
+    if (e == nullptr)
+      r.fail(key, fmt::format("expected an effect of the library, found '{}'", name));
+    if (std::find(out.begin(), out.end(), e) != out.end())
+      r.fail(key, fmt::format("{} is named twice", name));
+    out.push_back(e);
+  }
+  return out;
+}
+
+bool has_effect(const Diagnosis& d, const EffectInfo* e) {
+  return std::find(d.effects.begin(), d.effects.end(), e) != d.effects.end();
+}
+
+}  // namespace
+
+BlindTest read_blind_test(const config::Document& doc, const material::Library& library) {
+  const config::Reader r(doc, blind_test_schema());
+  BlindTest b;
+  b.name = r.text("name");
+  b.description = r.maybe_text("description").value_or("");
+  b.folder = doc.folder();
+  b.diagnosis_file = b.folder / r.text("diagnosis");
+  if (!std::filesystem::is_regular_file(b.diagnosis_file))
+    r.fail("diagnosis", "expected a diagnosis file, found none at " + b.diagnosis_file.string());
+  b.model = read_diagnosis_model(config::Document::load_file(b.diagnosis_file), library);
+  for (const DiagnosisCase& c : b.model.cases)
+    if (c.test.empty()) r.fail("diagnosis", "expected its load cases to name their tests");
+
+  const config::Reader t = r.map("truth");
+  b.truth.set = t.has("set") ? t.text_list("set") : std::vector<std::string>{};
+  b.truth.specimens = static_cast<int>(t.integer("specimens"));
+  b.truth.diameter_cv = t.number("diameter_cv");
+  b.truth.stiffness_scatter = t.number("stiffness_scatter");
+  b.truth.stiffness_cv = t.number("stiffness_cv");
+  b.truth.strength_cv = t.number("strength_cv");
+  b.truth.noise = t.number("noise");
+  b.truth.toe = t.number("toe");
+  b.truth.toe_force = t.number("toe_force");
+
+  b.effects = effect_list(r, "effects");
+  b.outside = effect_list(r, "outside");
+  for (const EffectInfo* e : b.effects)
+    if (!has_effect(b.model, e))
+      r.fail("effects", fmt::format("{} is not among the diagnosis' effects: name it under "
+                                    "`outside` to test an effect the diagnosis lacks",
+                                    e->name));
+  for (const EffectInfo* e : b.outside)
+    if (has_effect(b.model, e))
+      r.fail("outside",
+             fmt::format("{} is among the diagnosis' effects: an outside truth must be one the "
+                         "diagnosis lacks (leave it out of its `effects`)",
+                         e->name));
+  for (const std::string& text : r.text_list("levels")) {
+    double v = 0;
+    std::string unit;
+    if (!study::split_quantity(text, v, unit) || !unit.empty() || !(v > 0))
+      r.fail("levels", fmt::format("expected positive numbers of SDs, found '{}'", text));
+    b.levels.push_back(v);
+  }
+  if (b.levels.empty() && !(b.effects.empty() && b.outside.empty()))
+    r.fail("levels", "expected at least one level for the truth effects");
+  b.nulls = static_cast<int>(r.integer("nulls"));
+  b.seed = static_cast<std::uint64_t>(r.integer("seed"));
+  b.workers = static_cast<int>(r.integer("workers"));
+  if (b.effects.empty() && b.outside.empty() && b.nulls == 0)
+    r.fail("nulls", "expected at least one dataset: name effects, outside effects or nulls");
+  const config::Reader g = r.map("targets");
+  b.targets.min_level = g.number("min_level");
+  b.targets.top1 = g.number("top1");
+  b.targets.top3 = g.number("top3");
+  b.targets.null_false_positive = g.number("null_false_positive");
+  b.targets.closure_ratio = g.number("closure_ratio");
+  return b;
+}
+
+BlindResult run_blind_test(const BlindTest& b, const material::Library& library,
+                           const std::filesystem::path& out, const DiagnosisControl& control) {
+  BlindResult res;
+  res.sealed = make_truth_datasets(b, library, out, control);
+  const std::filesystem::path root = std::filesystem::absolute(out);
+
+  // The base model calibrated to the null calibration dataset first, as a user calibrates a
+  // model before diagnosing it: the recalibrated parameters join every diagnosis' `set`.
+  {
+    config::Document doc = config::Document::load_file(b.diagnosis_file);
+    doc.apply_override("dataset=" + std::filesystem::absolute(res.sealed.calibration).string());
+    doc.apply_override(fmt::format("iterations={}", kCalibrationIterations));
+    doc.apply_override("confirm_effects=0");
+    Diagnosis d = read_diagnosis(doc, library);
+    d.workers = b.workers;
+    if (control.on_stage)
+      control.on_stage("calibration of the base model to the null specimens", -1);
+    const DiagnosisResult r = run_diagnosis(d, library, out / "calibration", control);
+    (void)write_report(d, r, out / "calibration");
+    const ModelGap& g = r.confirmed.front();
+    if (!g.overrides.empty()) res.calibrated = g.overrides.front();
+    res.calibration_chi2_base = r.base.chi2, res.calibration_chi2 = g.chi2;
+    res.calibration_n = g.n;
+  }
+  std::vector<std::string> base_set = b.model.common;
+  base_set.insert(base_set.end(), res.calibrated.begin(), res.calibrated.end());
+
+  // Every diagnosis runs on its dataset alone, before the labels are opened.
+  std::vector<Diagnosis> diagnoses;
+  std::vector<DiagnosisResult> results;
+  for (const std::string& id : res.sealed.ids) {
+    config::Document doc = config::Document::load_file(b.diagnosis_file);
+    doc.apply_override("dataset=" + (root / "datasets" / id).string());
+    doc.apply_override("signatures=" + (root / "signatures").string());
+    doc.apply_override("set=" + nlohmann::json(base_set).dump());
+    Diagnosis d = read_diagnosis(doc, library);
+    d.workers = b.workers;
+    if (control.on_stage) control.on_stage("diagnosis of " + id, -1);
+    DiagnosisResult r = run_diagnosis(d, library, out / "diagnoses" / id, control);
+    (void)write_report(d, r, out / "diagnoses" / id);
+    diagnoses.push_back(std::move(d));
+    results.push_back(std::move(r));
+  }
+
+  // The labels opened: each diagnosis' outcome, and the oracle told the true effect.
+  res.labels = open_labels(out, res.sealed.hash);
+  for (std::size_t k = 0; k < res.labels.size(); ++k) {
+    const TruthLabel& label = res.labels[k];
+    const Diagnosis& d = diagnoses[k];
+    const DiagnosisResult& r = results[k];
+    BlindOutcome o;
+    o.id = label.id;
+    for (const int e : r.attribution.ranking)
+      o.ranking.emplace_back(d.effects[static_cast<std::size_t>(e)]->name);
+    o.verdict = r.verdict;
+    const ModelGap* final_model = &r.confirmed.front();
+    if (r.named >= 0) {
+      o.named = d.effects[static_cast<std::size_t>(r.named)]->name;
+      for (const ModelGap& g : r.confirmed)
+        if (g.effect == r.named) final_model = &g;
+      o.strength = final_model->strength;
+    }
+    o.chi2_base = r.base.chi2, o.chi2_final = final_model->chi2, o.closure = final_model->closure;
+    o.n = final_model->n;
+    if (label.kind == "effect") {
+      const auto it = std::find_if(d.effects.begin(), d.effects.end(),
+                                   [&](const EffectInfo* e) { return label.effect == e->name; });
+      const int e = static_cast<int>(it - d.effects.begin());
+      o.linear_strength = r.attribution.scores[static_cast<std::size_t>(e)].strength;
+      const ModelGap* oracle = nullptr;
+      for (const ModelGap& g : r.confirmed)
+        if (g.effect == e) oracle = &g;
+      ModelGap run;
+      if (oracle == nullptr) {
+        if (control.on_stage) control.on_stage("oracle of " + label.id, -1);
+        run = recalibrate_with(d, library, r, e, out / "oracle" / label.id, control);
+        oracle = &run;
+      }
+      o.oracle = true;
+      o.oracle_chi2 = oracle->chi2, o.oracle_closure = oracle->closure;
+      o.oracle_strength = oracle->strength;
+    }
+    res.outcomes.push_back(std::move(o));
+  }
+  return res;
+}
+
+}  // namespace stalk::diagnose

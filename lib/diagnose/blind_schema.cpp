@@ -1,0 +1,121 @@
+// Declarations of every key of a blind-test file.
+#include "diagnose/blind_schema.h"
+
+namespace stalk::diagnose {
+namespace {
+
+using base::dim::none;
+
+struct BlindSchemas {
+  config::Schema truth{"blind-test truth", "How the truth models differ from the diagnosis'."};
+  config::Schema targets{"blind-test targets", "What the score must reach."};
+  config::Schema blind{"blind test", "A blind-test file for `stalk blind-test`."};
+
+  BlindSchemas() {
+    truth.text_list("set").doc(
+        "Overrides of the truth model on top of the diagnosis' base model, every load case "
+        "(another particle size: `specimen.particle.radius=1.1 mm`).");
+    truth.integer("specimens")
+        .at_least(2)
+        .at_most(50)
+        .fallback("4")
+        .doc("Specimens (replicate curves) per load case of each dataset.");
+    truth.number("diameter_cv", none)
+        .at_least(0)
+        .below(0.3)
+        .fallback("0.03")
+        .doc("Specimen-to-specimen scatter of the outer diameter: D₀ (1 + cv ξ), ξ ~ N(0, 1).");
+    truth.number("stiffness_scatter", none)
+        .at_least(0)
+        .below(1)
+        .fallback("0.1")
+        .doc("Each specimen's bond stiffness scatter (specimen.bonds.scatter.stiffness_range).");
+    truth.number("stiffness_cv", none)
+        .at_least(0)
+        .below(0.5)
+        .fallback("0")
+        .doc(
+            "Specimen-to-specimen scatter of the bond stiffnesses: each specimen's Sn and St are "
+            "the model's × (1 + cv ξ), ξ ~ N(0, 1).");
+    truth.number("strength_cv", none)
+        .at_least(0)
+        .below(0.5)
+        .fallback("0")
+        .doc(
+            "Specimen-to-specimen scatter of the bond strengths: each specimen's σc and τc are "
+            "the model's × (1 + cv ξ).");
+    truth.number("noise", none)
+        .at_least(0)
+        .below(0.2)
+        .fallback("0.003")
+        .doc("Measurement noise: SD of a Gaussian on every force row, a fraction of the peak.");
+    truth.number("toe", base::dim::length)
+        .at_least(0)
+        .fallback("0 mm")
+        .doc(
+            "Mean seating toe t̄: each specimen's t ~ U(t̄/2, 3t̄/2) adds t (1 − e^(−F/F_t)) to "
+            "the recorded displacement.");
+    truth.number("toe_force", none)
+        .above(0)
+        .at_most(1)
+        .fallback("0.05")
+        .doc("F_t of the seating toe, a fraction of the curve's peak force.");
+
+    targets.number("min_level", none)
+        .above(0)
+        .fallback("2")
+        .doc("The targets count the effect datasets at this level (replicate SDs) or more.");
+    targets.number("top1", none)
+        .at_least(0)
+        .at_most(1)
+        .fallback("0.8")
+        .doc("Share of effect datasets whose true effect the ranking puts first.");
+    targets.number("top3", none)
+        .at_least(0)
+        .at_most(1)
+        .fallback("0.95")
+        .doc("Share whose true effect the ranking puts in its first three.");
+    targets.number("null_false_positive", none)
+        .at_least(0)
+        .at_most(1)
+        .fallback("0.1")
+        .doc("Most null datasets whose verdict names an effect.");
+    targets.number("closure_ratio", none)
+        .at_least(0)
+        .fallback("0.7")
+        .doc("Least mean ratio of the diagnosis' gap closure to the oracle's.");
+
+    blind.text("name").required().doc("Name (its default output folder out/NAME).");
+    blind.text("description").doc("One line about the blind test.");
+    blind.text("diagnosis")
+        .required()
+        .doc(
+            "The diagnosis file run on every dataset, relative to this file (its `dataset` and "
+            "`signatures` are replaced; its base model, load cases and features are the test's).");
+    blind.map("truth", truth).doc("The truth models and the lab's scatter.");
+    blind.text_list("effects").doc(
+        "Truth effects from the diagnosis' effects, one per dataset (default: none).");
+    blind.text_list("outside").doc(
+        "Truth effects of the library the diagnosis' `effects` leave out (default: none).");
+    blind.text_list("levels")
+        .fallback("[1, 2, 4]")
+        .doc(
+            "Strengths of every truth effect, in replicate SDs: the strength that moves the most "
+            "sensitive row by that many SDs, linear in the truth's sensitivity.");
+    blind.integer("nulls").at_least(0).at_most(100).fallback("2").doc("Datasets with no effect.");
+    blind.integer("seed").at_least(0).at_most(1000000).fallback("1").doc(
+        "Seed of the datasets' order, scatter, toe and noise.");
+    blind.integer("workers").at_least(0).at_most(256).fallback("0").doc(
+        "Runs at once, one thread each (0: every core).");
+    blind.map("targets", targets).doc("What the score must reach.");
+  }
+};
+
+}  // namespace
+
+const config::Schema& blind_test_schema() {
+  static const BlindSchemas kSchemas;
+  return kSchemas.blind;
+}
+
+}  // namespace stalk::diagnose

@@ -1,0 +1,301 @@
+#include "diagnose/blind_score.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+
+namespace stalk::diagnose {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+std::string truth_name(const TruthLabel& l) {
+  return l.kind == "null" ? "none" : l.kind == "outside" ? "outside: " + l.effect : l.effect;
+}
+
+std::string outcome_name(const BlindOutcome& o) {
+  return o.named.empty() ? o.verdict : o.named;
+}
+
+void add(Rate& r, bool hit) {
+  ++r.total;
+  r.hits += hit ? 1 : 0;
+}
+
+std::string percent(const Rate& r) {
+  return r.total > 0 ? fmt::format("{:.0f} % ({}/{})", 100 * r.value(), r.hits, r.total) : "—";
+}
+
+}  // namespace
+
+BlindScore score_blind_test(const BlindTest& b, const BlindResult& r) {
+  BlindScore s;
+  std::vector<double> ratios, errors, linear_errors;
+  for (std::size_t k = 0; k < r.labels.size(); ++k) {
+    const TruthLabel& l = r.labels[k];
+    const BlindOutcome& o = r.outcomes[k];
+    if (l.kind == "effect") {
+      const bool first = !o.ranking.empty() && o.ranking.front() == l.effect;
+      const auto end = o.ranking.begin() + std::min<std::ptrdiff_t>(3, o.ranking.size());
+      const bool three = std::find(o.ranking.begin(), end, l.effect) != end;
+      add(s.top1_by_level[l.level], first);
+      add(s.top3_by_level[l.level], three);
+      add(s.named_by_level[l.level], o.named == l.effect);
+      if (l.level >= b.targets.min_level - 1e-9) {
+        add(s.top1, first), add(s.top3, three), add(s.named, o.named == l.effect);
+        if (o.oracle && o.oracle_closure > 0) ratios.push_back(o.closure / o.oracle_closure);
+        if (o.oracle && l.strength > 0) {
+          errors.push_back(std::abs(o.oracle_strength - l.strength) / l.strength);
+          linear_errors.push_back(std::abs(o.linear_strength - l.strength) / l.strength);
+        }
+      }
+    } else if (l.kind == "null") {
+      add(s.null_false_positive, !o.named.empty());
+    } else {
+      add(s.unexplained, o.verdict == "unexplained");
+      add(s.outside_named, !o.named.empty());
+    }
+    const std::string t = truth_name(l), c = outcome_name(o);
+    if (std::find(s.truths.begin(), s.truths.end(), t) == s.truths.end()) s.truths.push_back(t);
+    if (std::find(s.outcomes.begin(), s.outcomes.end(), c) == s.outcomes.end())
+      s.outcomes.push_back(c);
+  }
+  std::sort(s.truths.begin(), s.truths.end());
+  std::sort(s.outcomes.begin(), s.outcomes.end());
+  s.confusion.assign(s.truths.size(), std::vector<int>(s.outcomes.size(), 0));
+  for (std::size_t k = 0; k < r.labels.size(); ++k) {
+    const auto i = std::find(s.truths.begin(), s.truths.end(), truth_name(r.labels[k]));
+    const auto j = std::find(s.outcomes.begin(), s.outcomes.end(), outcome_name(r.outcomes[k]));
+    ++s.confusion[static_cast<std::size_t>(i - s.truths.begin())]
+                 [static_cast<std::size_t>(j - s.outcomes.begin())];
+  }
+  s.closure_n = static_cast<int>(ratios.size());
+  for (const double x : ratios)
+    s.closure_ratio += x / s.closure_n;
+  s.closure_ratio_median = median(ratios);
+  s.strength_n = static_cast<int>(errors.size());
+  s.strength_error = median(errors), s.linear_strength_error = median(linear_errors);
+  s.top1_met = s.top1.total > 0 && s.top1.value() >= b.targets.top1;
+  s.top3_met = s.top3.total > 0 && s.top3.value() >= b.targets.top3;
+  s.null_met = s.null_false_positive.value() <= b.targets.null_false_positive;
+  s.closure_met = s.closure_n > 0 && s.closure_ratio >= b.targets.closure_ratio;
+  return s;
+}
+
+nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindScore& s) {
+  const auto rate = [](const Rate& x) {
+    return nlohmann::json{{"hits", x.hits}, {"total", x.total}, {"value", x.value()}};
+  };
+  const auto by_level = [&](const std::map<double, Rate>& m) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& [level, x] : m)
+      j.push_back({{"level", level}, {"rate", rate(x)}});
+    return j;
+  };
+  nlohmann::json datasets = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.labels.size(); ++k) {
+    const TruthLabel& l = r.labels[k];
+    const BlindOutcome& o = r.outcomes[k];
+    datasets.push_back({{"id", l.id},
+                        {"truth",
+                         {{"kind", l.kind},
+                          {"effect", l.effect},
+                          {"level", l.level},
+                          {"strength", l.strength},
+                          {"clamped", l.clamped},
+                          {"seed", l.seed}}},
+                        {"ranking", o.ranking},
+                        {"verdict", o.verdict},
+                        {"named", o.named},
+                        {"strength", o.strength},
+                        {"linear_strength", o.linear_strength},
+                        {"chi2_base", o.chi2_base},
+                        {"chi2", o.chi2_final},
+                        {"n", o.n},
+                        {"closure", o.closure},
+                        {"oracle", o.oracle ? nlohmann::json{{"chi2", o.oracle_chi2},
+                                                             {"closure", o.oracle_closure},
+                                                             {"strength", o.oracle_strength}}
+                                            : nlohmann::json()}});
+  }
+  nlohmann::json scales = nlohmann::json::array();
+  for (const EffectScale& sc : r.sealed.scales)
+    scales.push_back({{"effect", sc.effect},
+                      {"per_sd", sc.per_sd},
+                      {"row", sc.row},
+                      {"linear", sc.linear},
+                      {"reached", sc.reached},
+                      {"strength", sc.strength},
+                      {"clamped", sc.clamped}});
+  return {{"name", b.name},
+          {"seed", b.seed},
+          {"labels_sha256", r.sealed.hash},
+          {"calibration",
+           {{"set", r.calibrated},
+            {"chi2_base", r.calibration_chi2_base},
+            {"chi2", r.calibration_chi2},
+            {"n", r.calibration_n}}},
+          {"scales", scales},
+          {"targets",
+           {{"min_level", b.targets.min_level},
+            {"top1", b.targets.top1},
+            {"top3", b.targets.top3},
+            {"null_false_positive", b.targets.null_false_positive},
+            {"closure_ratio", b.targets.closure_ratio}}},
+          {"score",
+           {{"top1", rate(s.top1)},
+            {"top3", rate(s.top3)},
+            {"named", rate(s.named)},
+            {"top1_by_level", by_level(s.top1_by_level)},
+            {"top3_by_level", by_level(s.top3_by_level)},
+            {"named_by_level", by_level(s.named_by_level)},
+            {"null_false_positive", rate(s.null_false_positive)},
+            {"unexplained_recall", rate(s.unexplained)},
+            {"outside_named", rate(s.outside_named)},
+            {"closure_ratio", s.closure_ratio},
+            {"closure_ratio_median", s.closure_ratio_median},
+            {"closure_n", s.closure_n},
+            {"strength_error_median", s.strength_error},
+            {"linear_strength_error_median", s.linear_strength_error},
+            {"strength_n", s.strength_n},
+            {"met",
+             {{"top1", s.top1_met},
+              {"top3", s.top3_met},
+              {"null_false_positive", s.null_met},
+              {"closure_ratio", s.closure_met}}}}},
+          {"confusion", {{"truths", s.truths}, {"outcomes", s.outcomes}, {"counts", s.confusion}}},
+          {"datasets", datasets}};
+}
+
+std::string score_lines(const BlindTest& b, const BlindScore& s) {
+  const auto mark = [](bool met) { return met ? "met" : "NOT met"; };
+  std::string t;
+  t += fmt::format("  top-1 {} (target {:.0f} %, {})\n", percent(s.top1), 100 * b.targets.top1,
+                   mark(s.top1_met));
+  t += fmt::format("  top-3 {} (target {:.0f} %, {})\n", percent(s.top3), 100 * b.targets.top3,
+                   mark(s.top3_met));
+  t += fmt::format("  named by the verdict {}\n", percent(s.named));
+  t += fmt::format("  null false positives {} (target at most {:.0f} %, {})\n",
+                   percent(s.null_false_positive), 100 * b.targets.null_false_positive,
+                   mark(s.null_met));
+  t += fmt::format("  unexplained recall {}, outside truths named as an effect {}\n",
+                   percent(s.unexplained), percent(s.outside_named));
+  t += fmt::format(
+      "  closure over the oracle's {:.0f} % mean, {:.0f} % median over {} (target {:.0f} %, "
+      "{})\n",
+      100 * s.closure_ratio, 100 * s.closure_ratio_median, s.closure_n,
+      100 * b.targets.closure_ratio, mark(s.closure_met));
+  t += fmt::format("  strength error {:.0f} % recalibrated, {:.0f} % linear (median of {})",
+                   100 * s.strength_error, 100 * s.linear_strength_error, s.strength_n);
+  return t;
+}
+
+void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindScore& s,
+                        const std::filesystem::path& out) {
+  std::string md = fmt::format("# Blind test {}\n\n{}\n\n", b.name, b.description);
+  md += fmt::format(
+      "Diagnosis `{}` on {} datasets, {} specimens per load case; labels sealed before the "
+      "diagnoses ran, sha256 `{}` (labels.json, seed {}).\n\n",
+      b.diagnosis_file.filename().string(), r.labels.size(), b.truth.specimens, r.sealed.hash,
+      b.seed);
+  md += fmt::format(
+      "The truth model: the diagnosis' base model with `{}`; specimen scatter: diameter CV "
+      "{:.3g}, bond stiffness CV {:.3g} and strength CV {:.3g} between specimens, bond "
+      "stiffness ±{:.3g} within one; seating toe {:.3g} mm mean (F_t {:.3g} of the peak); "
+      "force noise SD {:.3g} of the peak.\n\n",
+      fmt::join(b.truth.set, "`, `"), b.truth.diameter_cv, b.truth.stiffness_cv,
+      b.truth.strength_cv, b.truth.stiffness_scatter, 1e3 * b.truth.toe, b.truth.toe_force,
+      b.truth.noise);
+  md += fmt::format(
+      "The diagnosis' base model was first calibrated to the null calibration dataset "
+      "(truth/calibration, its own specimens): χ² {:.1f} → {:.1f} over {} rows "
+      "([report](calibration/report.md)); every diagnosis starts from it: `{}`.\n\n",
+      r.calibration_chi2_base, r.calibration_chi2, r.calibration_n,
+      fmt::join(r.calibrated, "`, `"));
+  md += "## Score\n\n| measure | value | target |\n|---|---|---|\n";
+  const auto row = [&](const std::string& what, const std::string& value, const std::string& t) {
+    md += fmt::format("| {} | {} | {} |\n", what, value, t);
+  };
+  const std::string at = fmt::format("effects at ≥ {:g} SD", b.targets.min_level);
+  row("top-1, " + at, percent(s.top1), fmt::format("≥ {:.0f} %", 100 * b.targets.top1));
+  row("top-3, " + at, percent(s.top3), fmt::format("≥ {:.0f} %", 100 * b.targets.top3));
+  row("named by the verdict, " + at, percent(s.named), "");
+  row("null false positives", percent(s.null_false_positive),
+      fmt::format("≤ {:.0f} %", 100 * b.targets.null_false_positive));
+  row("unexplained recall (outside truths)", percent(s.unexplained), "");
+  row("outside truths named as an effect", percent(s.outside_named), "");
+  row("closure over the oracle's, mean (median)",
+      fmt::format("{:.0f} % ({:.0f} %), {} datasets", 100 * s.closure_ratio,
+                  100 * s.closure_ratio_median, s.closure_n),
+      fmt::format("≥ {:.0f} %", 100 * b.targets.closure_ratio));
+  row("strength error, recalibrated (linear), median",
+      fmt::format("{:.0f} % ({:.0f} %), {} datasets", 100 * s.strength_error,
+                  100 * s.linear_strength_error, s.strength_n),
+      "");
+  md +=
+      "\nPer level (every effect dataset):\n\n| level (SD) | top-1 | top-3 | named "
+      "|\n|---|---|---|---|\n";
+  for (const auto& [level, x] : s.top1_by_level)
+    md += fmt::format("| {:.3g} | {} | {} | {} |\n", level, percent(x),
+                      percent(s.top3_by_level.at(level)), percent(s.named_by_level.at(level)));
+  md +=
+      "\n## Strengths\n\nEach truth effect's strength per replicate SD, linear: min over the "
+      "rows of SD/|∂y/∂s|, the null specimens' scatter against the nominal truth model's change "
+      "at the effect's reference strength; then per level k one run at s_lin = k · per SD, the "
+      "level L it reaches, and s = s_lin k / L.\n\n| effect | strength per SD | deciding row "
+      "| per level: s_lin → L → s |\n|---|---|---|---|\n";
+  for (const EffectScale& sc : r.sealed.scales) {
+    std::vector<std::string> per;
+    for (std::size_t v = 0; v < sc.strength.size(); ++v)
+      per.push_back(fmt::format("{:.4g} → {:.2f} → {:.4g}{}", sc.linear[v], sc.reached[v],
+                                sc.strength[v], sc.clamped[v] ? " (clamped)" : ""));
+    md += fmt::format("| {} | {:.4g} | {} | {} |\n", sc.effect, sc.per_sd, sc.row,
+                      fmt::join(per, "; "));
+  }
+  md +=
+      "\n## Confusion matrix\n\nTruth (rows) against the verdict (the effect it names, or "
+      "its word).\n\n| truth |";
+  for (const std::string& c : s.outcomes)
+    md += fmt::format(" {} |", c);
+  md += "\n|---|";
+  for (std::size_t j = 0; j < s.outcomes.size(); ++j)
+    md += "---|";
+  md += "\n";
+  for (std::size_t i = 0; i < s.truths.size(); ++i) {
+    md += fmt::format("| {} |", s.truths[i]);
+    for (const int n : s.confusion[i])
+      md += n ? fmt::format(" {} |", n) : " · |";
+    md += "\n";
+  }
+  md +=
+      "\n## Datasets\n\n| id | truth | level (SD) | strength | ranking (first 3) | verdict | "
+      "χ² base → reported (n) | closure | oracle closure | oracle strength |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < r.labels.size(); ++k) {
+    const TruthLabel& l = r.labels[k];
+    const BlindOutcome& o = r.outcomes[k];
+    const std::vector<std::string> top(
+        o.ranking.begin(), o.ranking.begin() + std::min<std::ptrdiff_t>(3, o.ranking.size()));
+    md += fmt::format(
+        "| [{0}](diagnoses/{0}/report.md) | {1} | {2} | {3} | {4} | {5} | {6:.1f} → {7:.1f} ({8}) "
+        "| {9:.0f} % | {10} | {11} |\n",
+        l.id, truth_name(l),
+        l.kind == "null" ? "" : fmt::format("{:.3g}{}", l.level, l.clamped ? " (clamped)" : ""),
+        l.kind == "null" ? "" : fmt::format("{:.4g}", l.strength), fmt::join(top, ", "),
+        o.named.empty() ? o.verdict : o.verdict + ": " + o.named, o.chi2_base, o.chi2_final, o.n,
+        100 * o.closure, o.oracle ? fmt::format("{:.0f} %", 100 * o.oracle_closure) : "",
+        o.oracle ? fmt::format("{:.4g}", o.oracle_strength) : "");
+  }
+  std::filesystem::create_directories(out);
+  std::ofstream(out / "report.md") << md;
+  std::ofstream(out / "score.json") << blind_json(b, r, s).dump(2) << "\n";
+}
+
+}  // namespace stalk::diagnose

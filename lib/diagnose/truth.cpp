@@ -1,0 +1,533 @@
+// The truth datasets of a blind test (blind.h, docs/theory.md §24): the truth model, its
+// strengths per replicate SD, the sealed labels and the datasets.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "base/sha256.h"
+#include "diagnose/blind.h"
+#include "diagnose/evaluate.h"
+#include "loadcase/curve_file.h"
+
+namespace stalk::diagnose {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// The null calibration set has this many times a dataset's specimens: the base model's
+/// calibration and the replicate SDs of the levels both come from it.
+constexpr int kCalibrationFactor = 2;
+
+/// splitmix64 of a and b: independent seeds for every dataset, load case and specimen.
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t z = a * 0x9e3779b97f4a7c15ULL + b + 0x632be59bd9b4e019ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/// U(0, 1) from the top 53 bits, and N(0, 1) by Box–Muller: the same numbers on every
+/// platform (the standard distributions are implementation-defined).
+double uniform(std::mt19937_64& g) {
+  return static_cast<double>(g() >> 11) * 0x1.0p-53;
+}
+double normal(std::mt19937_64& g) {
+  const double u = std::max(uniform(g), 1e-300), v = uniform(g);
+  return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * M_PI * v);
+}
+
+/// The bond parameters a specimen's own stiffness and strength scale.
+constexpr const char* kStiffnessKeys[] = {"specimen.bonds.normal_stiffness",
+                                          "specimen.bonds.shear_stiffness"};
+constexpr const char* kStrengthKeys[] = {"specimen.bonds.critical_normal_stress",
+                                         "specimen.bonds.critical_shear_stress"};
+
+/// The truth model: the diagnosis' base model with the truth's overrides, one run per point.
+struct TruthModel {
+  Diagnosis d;
+  std::vector<double> diameter;  ///< per load case, D₀ (m)
+  std::vector<double> stop;      ///< per load case, the machine's stop displacement (m, 0: none)
+  /// Per load case, the value and SI unit of each of kStiffnessKeys then kStrengthKeys.
+  std::vector<std::vector<std::pair<double, std::string>>> bonds;
+};
+
+TruthModel truth_model(const BlindTest& b, const material::Library& library) {
+  TruthModel t;
+  t.d = b.model;
+  t.d.common.insert(t.d.common.end(), b.truth.set.begin(), b.truth.set.end());
+  t.d.replicate_key.clear(), t.d.replicate_values.clear();
+  t.d.workers = b.workers;
+  const study::Study one = point_study(t.d, {{{}}});
+  study::check_runs(one, library);
+  for (std::size_t c = 0; c < t.d.cases.size(); ++c) {
+    const int ci = static_cast<int>(c);
+    std::string unit;
+    t.diameter.push_back(base_value(t.d, ci, "specimen.outline.diameter", {}, unit));
+    t.stop.push_back(study::read_run(one, one.runs[c], library).stop.displacement);
+    t.bonds.emplace_back();
+    for (const auto* keys : {kStiffnessKeys, kStrengthKeys})
+      for (int k = 0; k < 2; ++k)
+        if ((keys == kStiffnessKeys ? b.truth.stiffness_cv : b.truth.strength_cv) > 0) {
+          const double v = base_value(t.d, ci, keys[k], {}, unit);
+          t.bonds.back().emplace_back(v, unit);
+        } else {
+          t.bonds.back().emplace_back(0.0, "");
+        }
+  }
+  return t;
+}
+
+/// One tested specimen of a dataset: its own diameter, bond stiffness and strength (a factor
+/// on the model's), bond-stiffness scatter seed and seating toe, and the seed of its noise.
+struct Specimen {
+  int c = 0;
+  double diameter = 0.0, toe = 0.0, stiffness = 1.0, strength = 1.0;
+  std::uint64_t scatter_seed = 0, noise_seed = 0;
+};
+
+Specimen specimen_of(const BlindTest& b, const TruthModel& t, std::uint64_t seed, int c, int i) {
+  std::mt19937_64 g(mix(seed, static_cast<std::uint64_t>(1000 * c + i)));
+  Specimen s;
+  s.c = c;
+  s.diameter = t.diameter[static_cast<std::size_t>(c)] * (1.0 + b.truth.diameter_cv * normal(g));
+  s.toe = b.truth.toe * (0.5 + uniform(g));
+  s.scatter_seed = g() % 1000000000ULL + 1;
+  s.noise_seed = g();
+  s.stiffness = std::max(0.2, 1.0 + b.truth.stiffness_cv * normal(g));
+  s.strength = std::max(0.2, 1.0 + b.truth.strength_cv * normal(g));
+  return s;
+}
+
+std::vector<std::string> specimen_overrides(const BlindTest& b, const TruthModel& t,
+                                            const Specimen& s) {
+  std::vector<std::string> o{fmt::format("specimen.outline.diameter={:.6f} mm", 1e3 * s.diameter)};
+  if (b.truth.stiffness_scatter > 0) {
+    o.push_back(
+        fmt::format("specimen.bonds.scatter.stiffness_range={}", b.truth.stiffness_scatter));
+    o.push_back(fmt::format("specimen.bonds.scatter.seed={}", s.scatter_seed));
+  }
+  const auto& bonds = t.bonds[static_cast<std::size_t>(s.c)];
+  for (int k = 0; k < 2; ++k) {
+    if (b.truth.stiffness_cv > 0)
+      o.push_back(fmt::format("{}={:.8g} {}", kStiffnessKeys[k],
+                              bonds[static_cast<std::size_t>(k)].first * s.stiffness,
+                              bonds[static_cast<std::size_t>(k)].second));
+    if (b.truth.strength_cv > 0)
+      o.push_back(fmt::format("{}={:.8g} {}", kStrengthKeys[k],
+                              bonds[static_cast<std::size_t>(2 + k)].first * s.strength,
+                              bonds[static_cast<std::size_t>(2 + k)].second));
+  }
+  return o;
+}
+
+/// The overrides of effect `e` at strength s on the truth model of load case c with `with`
+/// (empty for a curve transform, or where it does not apply).
+std::vector<std::string> truth_effect(const TruthModel& t, const material::Library& library,
+                                      const EffectInfo* e, double s, int c,
+                                      const std::vector<std::string>& with) {
+  if (e == nullptr || e->kind == EffectKind::curve_transform || s == 0.0) return {};
+  ResolvedBase rb = resolve_base(t.d, c, with, library);
+  rb.base.spec = &rb.spec;
+  std::string why;
+  const auto o = effect_overrides(*e, s, rb.base, why);
+  return o.value_or(std::vector<std::string>{});
+}
+
+/// Whether the truth model of every load case builds with effect e at strength s, for the
+/// nominal specimen and for one 3 SDs thinner than it.
+bool builds(const BlindTest& b, const TruthModel& t, const material::Library& library,
+            const EffectInfo* e, double s) {
+  for (const double scale : {1.0, 1.0 - 3.0 * b.truth.diameter_cv}) {
+    std::vector<std::vector<std::string>> per_case;
+    for (int c = 0; c < static_cast<int>(t.d.cases.size()); ++c) {
+      std::vector<std::string> with{
+          fmt::format("specimen.outline.diameter={:.6f} mm",
+                      1e3 * scale * t.diameter[static_cast<std::size_t>(c)])};
+      const std::vector<std::string> o = truth_effect(t, library, e, s, c, with);
+      with.insert(with.end(), o.begin(), o.end());
+      per_case.push_back(with);
+    }
+    try {
+      study::check_runs(point_study(t.d, {per_case}), library);
+    } catch (const base::InputError&) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// s, or the nearest strength the truth model builds with: up by × 1.5 (a Weibull scatter below
+/// a CV of 1.3 % has a modulus above the schema's 100), then down by ÷ 1.5 (a taper that leaves
+/// no room for the wall's rings), within 0.9 of the range.
+double buildable(const BlindTest& b, const TruthModel& t, const material::Library& library,
+                 const EffectInfo* e, double s) {
+  if (builds(b, t, library, e, s)) return s;
+  for (double up = s; up < 0.9 * e->highest;) {
+    up = std::min(1.5 * up, 0.9 * e->highest);
+    if (builds(b, t, library, e, up)) return up;
+  }
+  for (double down = s / 1.5; down > 1e-6 * s; down /= 1.5)
+    if (builds(b, t, library, e, down)) return down;
+  return s;
+}
+
+/// The features the diagnosis compares of load case c: its `features`, else every one.
+std::vector<int> compared_features(const BlindTest& b) {
+  const config::Document doc = config::Document::load_file(b.diagnosis_file);
+  std::vector<int> out;
+  if (doc.root()["features"]) {
+    for (const auto& n : doc.root()["features"])
+      if (const int f = feature_index(n.as<std::string>()); f >= 0) out.push_back(f);
+  } else {
+    for (int f = 0; f < n_features; ++f)
+      out.push_back(f);
+  }
+  return out;
+}
+
+/// Features of a run's recorded curve (NaN where the run left none).
+FeatureValues run_features(const std::filesystem::path& dir, const BlindTest& b,
+                           const TruthModel& t, int c, double compliance, const Specimen* s) {
+  std::vector<double> disp, force, rd, rf;
+  FeatureValues nan_values;
+  nan_values.fill(kNaN);
+  if (!loadcase::read_curve_file(dir, disp, force)) return nan_values;
+  recorded_curve(disp, force, compliance, s ? s->toe : 0.0, b.truth.toe_force,
+                 t.stop[static_cast<std::size_t>(c)], s ? b.truth.noise : 0.0,
+                 s ? s->noise_seed : 0, rd, rf);
+  if (rd.size() < 3) return nan_values;
+  return curve_features(rd, rf, b.model.feature_options);
+}
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::filesystem::create_directories(file.parent_path());
+  const std::filesystem::path tmp = file.string() + ".part";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+/// Writes a dataset of the truth's runs: per load case, metadata.yaml and one recorded curve
+/// per specimen (`run_dir(i, c)` the folder of specimen i's run in load case c).
+void write_dataset(const BlindTest& b, const TruthModel& t, const std::filesystem::path& folder,
+                   const std::string& name, int n_spec, std::uint64_t seed, double compliance,
+                   const std::function<std::filesystem::path(int, int)>& run_dir) {
+  std::filesystem::remove_all(folder);
+  write_text(
+      folder / "dataset.yaml",
+      fmt::format("name: {}\ndescription: \"blind-test dataset {} of {}\"\n", name, name, b.name));
+  for (std::size_t c = 0; c < t.d.cases.size(); ++c) {
+    const DiagnosisCase& dc = t.d.cases[c];
+    std::string meta = fmt::format(
+        "test: {}\ndescription: \"{} specimens\"\ndisplacement_unit: mm\nforce_unit: "
+        "N\nspecimens:\n",
+        dc.test, n_spec);
+    for (int i = 0; i < n_spec; ++i) {
+      const Specimen sp = specimen_of(b, t, seed, static_cast<int>(c), i);
+      std::vector<double> disp, force, rd, rf;
+      const std::filesystem::path dir = run_dir(i, static_cast<int>(c));
+      if (!loadcase::read_curve_file(dir, disp, force))
+        throw std::runtime_error("the truth run in " + dir.string() + " left no curve");
+      recorded_curve(disp, force, compliance, sp.toe, b.truth.toe_force, t.stop[c], b.truth.noise,
+                     sp.noise_seed, rd, rf);
+      std::string csv = "displacement,force\n";
+      for (std::size_t r = 0; r < rd.size(); ++r)
+        csv += fmt::format("{:.6f},{:.6f}\n", 1e3 * rd[r], rf[r]);
+      write_text(folder / dc.data / fmt::format("S{}.csv", i + 1), csv);
+      meta += fmt::format("  - {{id: S{0}, curve: S{0}.csv, diameter: {1:.3f} mm}}\n", i + 1,
+                          1e3 * sp.diameter);
+    }
+    write_text(folder / dc.data / "metadata.yaml", meta);
+  }
+}
+
+/// The level of a point in replicate SDs: max over the compared rows of |y − y₀|/SD against
+/// the nominal truth model, the row that decides in `row`.
+struct RowScale {
+  std::vector<int> features;
+  std::vector<FeatureValues> base, sd;  ///< per load case
+
+  double level(const TruthModel& t, const std::vector<FeatureValues>& with,
+               std::string* row) const {
+    double most = 0.0;
+    for (std::size_t c = 0; c < base.size(); ++c)
+      for (const int f : features) {
+        const auto k = static_cast<std::size_t>(f);
+        const double z = std::abs(with[c][k] - base[c][k]) / sd[c][k];
+        if (std::isfinite(z) && sd[c][k] > 0 && z > most) {
+          most = z;
+          if (row != nullptr) *row = fmt::format("{} {}", t.d.cases[c].data, kFeatures[k].name);
+        }
+      }
+    return most;
+  }
+};
+
+/// Each truth effect's strength at each level: the nominal truth model's change at the
+/// effect's reference strength against the null specimens' scatter gives the strength per SD
+/// (linear); one run at that strength per level corrects it for the effect's curvature,
+/// s = s_lin k / L(s_lin). Writes the null specimens as the calibration dataset.
+std::vector<EffectScale> effect_scales(const BlindTest& b, const TruthModel& t,
+                                       const material::Library& library,
+                                       const std::filesystem::path& folder,
+                                       const DiagnosisControl& control) {
+  std::vector<const EffectInfo*> truths = b.effects;
+  truths.insert(truths.end(), b.outside.begin(), b.outside.end());
+  const int n_cases = static_cast<int>(t.d.cases.size());
+  const std::uint64_t scale_seed = mix(b.seed, 0x5ca1eULL);
+  const auto effect_points = [&](const std::vector<double>& strengths,
+                                 std::vector<std::vector<std::vector<std::string>>>& points) {
+    std::vector<int> at;
+    for (std::size_t k = 0; k < truths.size(); ++k) {
+      if (truths[k]->kind == EffectKind::curve_transform) {
+        at.push_back(0);
+        continue;
+      }
+      std::vector<std::vector<std::string>> per_case;
+      for (int c = 0; c < n_cases; ++c)
+        per_case.push_back(truth_effect(t, library, truths[k], strengths[k], c, {}));
+      at.push_back(static_cast<int>(points.size()));
+      points.push_back(per_case);
+    }
+    return at;
+  };
+  const Evaluator ev(t.d, library);
+  const auto features_at = [&](const std::filesystem::path& f, int p, const EffectInfo* e,
+                               double s) {
+    std::vector<FeatureValues> v;
+    const double compliance =
+        e != nullptr && e->kind == EffectKind::curve_transform ? s * kComplianceUnit : 0.0;
+    for (int c = 0; c < n_cases; ++c)
+      v.push_back(run_features(ev.run_folder(f, p, c), b, t, c, compliance, nullptr));
+    return v;
+  };
+
+  // The nominal model, each truth at its reference strength, the null specimens.
+  std::vector<std::vector<std::vector<std::string>>> points{{{}}};
+  std::vector<double> reference;
+  for (const EffectInfo* e : truths)
+    reference.push_back(e->reference);
+  const std::vector<int> at_reference = effect_points(reference, points);
+  const int first_specimen = static_cast<int>(points.size());
+  const int n_null = kCalibrationFactor * b.truth.specimens;
+  for (int i = 0; i < n_null; ++i) {
+    std::vector<std::vector<std::string>> per_case;
+    for (int c = 0; c < n_cases; ++c)
+      per_case.push_back(specimen_overrides(b, t, specimen_of(b, t, scale_seed, c, i)));
+    points.push_back(per_case);
+  }
+  const std::filesystem::path scale_folder = folder / "scales";
+  (void)ev.run(point_study(t.d, points), scale_folder, control, "truth scales");
+  write_dataset(b, t, folder / "calibration", "calibration", n_null, scale_seed, 0.0,
+                [&](int i, int c) { return ev.run_folder(scale_folder, first_specimen + i, c); });
+
+  RowScale rs;
+  rs.features = compared_features(b);
+  rs.base = features_at(scale_folder, 0, nullptr, 0.0);
+  for (int c = 0; c < n_cases; ++c) {
+    FeatureValues sd;
+    sd.fill(kNaN);
+    std::vector<FeatureValues> reps;
+    for (int i = 0; i < n_null; ++i) {
+      const Specimen sp = specimen_of(b, t, scale_seed, c, i);
+      reps.push_back(
+          run_features(ev.run_folder(scale_folder, first_specimen + i, c), b, t, c, 0.0, &sp));
+    }
+    for (const int f : rs.features) {
+      std::vector<double> v;
+      for (const FeatureValues& r : reps)
+        if (std::isfinite(r[static_cast<std::size_t>(f)]))
+          v.push_back(r[static_cast<std::size_t>(f)]);
+      if (v.size() >= 2) sd[static_cast<std::size_t>(f)] = stats(v).sd;
+    }
+    rs.sd.push_back(sd);
+  }
+  std::vector<EffectScale> scales;
+  for (std::size_t k = 0; k < truths.size(); ++k) {
+    EffectScale sc;
+    sc.effect = truths[k]->name;
+    const double level =
+        rs.level(t, features_at(scale_folder, at_reference[k], truths[k], reference[k]), &sc.row);
+    if (!(level > 0))
+      throw base::InputError({b.diagnosis_file.string()}, "effects",
+                             fmt::format("{} changes no compared feature of the truth model in "
+                                         "these load cases: it cannot be set to a level in SDs",
+                                         sc.effect));
+    sc.per_sd = reference[k] / level;
+    scales.push_back(sc);
+  }
+
+  // One run per truth and level at the linear strength, and the correction.
+  for (std::size_t l = 0; l < b.levels.size(); ++l) {
+    std::vector<double> linear;
+    for (std::size_t k = 0; k < truths.size(); ++k)
+      linear.push_back(
+          buildable(b, t, library, truths[k],
+                    std::min(b.levels[l] * scales[k].per_sd, 0.9 * truths[k]->highest)));
+    std::vector<std::vector<std::vector<std::string>>> pts{{{}}};
+    const std::vector<int> at = effect_points(linear, pts);
+    const std::filesystem::path f = folder / fmt::format("level{}", l);
+    (void)ev.run(point_study(t.d, pts), f, control, fmt::format("truth at {:g} SD", b.levels[l]));
+    for (std::size_t k = 0; k < truths.size(); ++k) {
+      EffectScale& sc = scales[k];
+      const double reached = rs.level(t, features_at(f, at[k], truths[k], linear[k]), nullptr);
+      // The correction at most ×4 either way, within the range and where the model builds.
+      double strength =
+          reached > 0 ? linear[k] * std::clamp(b.levels[l] / reached, 0.25, 4.0) : linear[k];
+      bool clamped = strength > 0.9 * truths[k]->highest;
+      if (clamped) strength = 0.9 * truths[k]->highest;
+      if (const double ok = buildable(b, t, library, truths[k], strength); ok != strength)
+        strength = ok, clamped = true;
+      sc.linear.push_back(linear[k]), sc.reached.push_back(reached);
+      sc.strength.push_back(strength), sc.clamped.push_back(clamped);
+    }
+  }
+  return scales;
+}
+
+nlohmann::json label_json(const TruthLabel& l) {
+  return {{"id", l.id},       {"kind", l.kind},         {"effect", l.effect},
+          {"level", l.level}, {"strength", l.strength}, {"clamped", l.clamped},
+          {"seed", l.seed}};
+}
+
+/// The labels: every truth effect at every level, the outside ones, the nulls; shuffled by the
+/// seed (Fisher–Yates on the generator's raw output) and numbered in that order.
+std::vector<TruthLabel> make_labels(const BlindTest& b, const std::vector<EffectScale>& scales) {
+  std::vector<TruthLabel> labels;
+  std::vector<const EffectInfo*> truths = b.effects;
+  truths.insert(truths.end(), b.outside.begin(), b.outside.end());
+  for (std::size_t k = 0; k < truths.size(); ++k)
+    for (std::size_t v = 0; v < b.levels.size(); ++v) {
+      TruthLabel l;
+      l.kind = k < b.effects.size() ? "effect" : "outside";
+      l.effect = truths[k]->name;
+      l.strength = scales[k].strength[v];
+      l.clamped = scales[k].clamped[v];
+      // A clamped strength's level: the correction's power law read backwards.
+      l.level = l.clamped ? scales[k].reached[v] * l.strength / scales[k].linear[v] : b.levels[v];
+      labels.push_back(l);
+    }
+  for (int i = 0; i < b.nulls; ++i)
+    labels.push_back({"", "null", "", 0.0, 0.0, false, 0});
+  std::mt19937_64 g(mix(b.seed, 0x0bd3ULL));
+  for (std::size_t i = labels.size(); i > 1; --i)
+    std::swap(labels[i - 1], labels[g() % i]);
+  const int width = labels.size() >= 100 ? 3 : 2;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    labels[i].id = fmt::format("D{:0{}}", i + 1, width);
+    labels[i].seed = mix(b.seed, 0xd47aULL + i) % 1000000000ULL;
+  }
+  return labels;
+}
+
+const EffectInfo* truth_of(const TruthLabel& l) {
+  return l.kind == "null" ? nullptr : find_effect(l.effect);
+}
+
+}  // namespace
+
+void recorded_curve(const std::vector<double>& disp, const std::vector<double>& force,
+                    double compliance, double toe, double toe_force, double stop, double noise,
+                    std::uint64_t noise_seed, std::vector<double>& out_d,
+                    std::vector<double>& out_f) {
+  double peak = 0.0;
+  for (const double f : force)
+    peak = std::max(peak, f);
+  const double f_t = std::max(toe_force * peak, 1e-12);
+  series_curve(
+      disp, force,
+      [&](double f) { return compliance * f + toe * (1.0 - std::exp(-std::max(f, 0.0) / f_t)); },
+      out_d, out_f);
+  if (stop > 0)
+    while (out_d.size() > 2 && out_d.back() > stop)
+      out_d.pop_back(), out_f.pop_back();
+  std::mt19937_64 g(noise_seed);
+  if (noise > 0)
+    for (double& f : out_f)
+      f += noise * peak * normal(g);
+}
+
+SealedSet make_truth_datasets(const BlindTest& b, const material::Library& library,
+                              const std::filesystem::path& out, const DiagnosisControl& control) {
+  const TruthModel t = truth_model(b, library);
+  SealedSet sealed;
+  sealed.scales = effect_scales(b, t, library, out / "truth", control);
+  sealed.calibration = out / "truth" / "calibration";
+  const std::vector<TruthLabel> labels = make_labels(b, sealed.scales);
+
+  // The seal, before any dataset exists.
+  nlohmann::json lj = nlohmann::json::array();
+  for (const TruthLabel& l : labels)
+    lj.push_back(label_json(l));
+  const std::string text = lj.dump(1) + "\n";
+  sealed.hash = base::sha256_hex(text);
+  write_text(out / "labels.json", text);
+  write_text(out / "labels.sha256", sealed.hash + "  labels.json\n");
+  if (control.on_stage) control.on_stage("labels sealed, sha256 " + sealed.hash, -1);
+
+  // The truth runs: per dataset, per specimen, every load case.
+  const int n_cases = static_cast<int>(t.d.cases.size());
+  const int n_spec = b.truth.specimens;
+  std::vector<std::vector<std::vector<std::string>>> points;
+  for (const TruthLabel& l : labels)
+    for (int i = 0; i < n_spec; ++i) {
+      std::vector<std::vector<std::string>> per_case;
+      for (int c = 0; c < n_cases; ++c) {
+        std::vector<std::string> o = specimen_overrides(b, t, specimen_of(b, t, l.seed, c, i));
+        const std::vector<std::string> e = truth_effect(t, library, truth_of(l), l.strength, c, o);
+        o.insert(o.end(), e.begin(), e.end());
+        per_case.push_back(o);
+      }
+      points.push_back(per_case);
+    }
+  const study::Study s = point_study(t.d, points);
+  const Evaluator ev(t.d, library);
+  const std::filesystem::path runs = out / "truth" / "runs";
+  const auto records = ev.run(s, runs, control, "truth datasets");
+
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const TruthLabel& l = labels[k];
+    for (int i = 0; i < n_spec; ++i)
+      for (int c = 0; c < n_cases; ++c) {
+        const auto& rec = records[static_cast<std::size_t>((k * n_spec + i) * n_cases + c)];
+        if (!is_usable(rec))
+          throw std::runtime_error(fmt::format("truth run {} of dataset {} ({}) {}: {}", rec.index,
+                                               l.id, t.d.cases[static_cast<std::size_t>(c)].data,
+                                               rec.status, rec.error));
+      }
+    const EffectInfo* e = truth_of(l);
+    const double compliance =
+        e != nullptr && e->kind == EffectKind::curve_transform ? l.strength * kComplianceUnit : 0.0;
+    write_dataset(
+        b, t, out / "datasets" / l.id, l.id, n_spec, l.seed, compliance,
+        [&](int i, int c) { return ev.run_folder(runs, static_cast<int>(k) * n_spec + i, c); });
+    sealed.ids.push_back(l.id);
+  }
+  return sealed;
+}
+
+std::vector<TruthLabel> open_labels(const std::filesystem::path& out, const std::string& hash) {
+  std::ifstream f(out / "labels.json", std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (base::sha256_hex(text) != hash)
+    throw std::runtime_error(fmt::format(
+        "{}: its sha256 is not the {} sealed before the diagnoses ran: the labels have changed",
+        (out / "labels.json").string(), hash));
+  std::vector<TruthLabel> labels;
+  for (const auto& j : nlohmann::json::parse(text))
+    labels.push_back({j.at("id"), j.at("kind"), j.at("effect"), j.at("level"), j.at("strength"),
+                      j.at("clamped"), j.at("seed")});
+  return labels;
+}
+
+}  // namespace stalk::diagnose

@@ -1,0 +1,83 @@
+// `stalk blind-test` end to end on the small blind test CI runs
+// (specimens/blind/tomato_blind_ci.yaml: fixture compliance and a weak bast–core interface at
+// 2 replicate SDs, taper outside the library, one null; truth particles of 1.1 mm against the
+// diagnosis' 1.0 mm). The labels must be sealed before the diagnoses and hold, no dataset may
+// name its truth, the base model's calibration to the null specimens must remove most of the
+// particle-size gap, the null dataset must not be pinned on an effect, and the compliance
+// dataset must rank and name fixture_compliance. The full blind test is a benchmark
+// (docs/validation.md).
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "base/sha256.h"
+#include "diagnose/effects.h"
+#include "support.h"
+
+namespace stalk::test {
+namespace {
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and the compliance",
+          "[blind][slow]") {
+  const auto out = fresh_folder("blind_test");
+  const std::string cmd =
+      fmt::format("{} blind-test {} --out {} --quiet > {} 2>&1", STALK_BINARY,
+                  (kSourceDir / "specimens/blind/tomato_blind_ci.yaml").string(),
+                  (out / "run").string(), (out / "log.txt").string());
+  const int rc = std::system(cmd.c_str());
+  INFO(file_text(out / "log.txt"));
+  REQUIRE(rc == 0);
+  const auto run = out / "run";
+
+  // The seal: labels.sha256 holds the hash of labels.json, the one the score reports.
+  const std::string hash = base::sha256_hex(file_text(run / "labels.json"));
+  CHECK(file_text(run / "labels.sha256") == hash + "  labels.json\n");
+  const nlohmann::json score = read_json(run / "score.json");
+  CHECK(score["labels_sha256"] == hash);
+  // No dataset names its truth.
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(run / "datasets"))
+    if (entry.path().extension() == ".yaml")
+      for (const diagnose::EffectInfo& e : diagnose::effect_library()) {
+        INFO(entry.path().string() << " names " << e.name);
+        CHECK(file_text(entry.path()).find(e.name) == std::string::npos);
+      }
+
+  // The calibration to the null specimens removes most of the particle-size gap.
+  const nlohmann::json& cal = score["calibration"];
+  CHECK(cal["chi2"].get<double>() < 0.05 * cal["chi2_base"].get<double>());
+  CHECK(cal["set"].size() == 5);
+
+  REQUIRE(score["datasets"].size() == 4);
+  int nulls = 0, compliance = 0;
+  for (const nlohmann::json& d : score["datasets"]) {
+    INFO(d.dump());
+    const std::string kind = d["truth"]["kind"], effect = d["truth"]["effect"];
+    if (kind == "null") {
+      ++nulls;
+      CHECK(d["named"] == "");
+    }
+    if (effect == "fixture_compliance") {
+      ++compliance;
+      CHECK(d["ranking"][0] == "fixture_compliance");
+      CHECK(d["named"] == "fixture_compliance");
+      CHECK(d["closure"].get<double>() > 0.5);
+      CHECK(d["oracle"]["closure"].get<double>() == d["closure"].get<double>());
+    }
+  }
+  CHECK(nulls == 1);
+  CHECK(compliance == 1);
+  CHECK(score["score"]["null_false_positive"]["hits"] == 0);
+}
+
+}  // namespace
+}  // namespace stalk::test
