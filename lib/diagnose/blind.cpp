@@ -31,6 +31,11 @@ std::vector<const EffectInfo*> effect_list(const config::Reader& r, const std::s
   return out;
 }
 
+/// A path as a YAML scalar (JSON's string syntax is YAML's double-quoted one).
+std::string quoted(const std::filesystem::path& p) {
+  return nlohmann::json(p.string()).dump();
+}
+
 bool has_effect(const Diagnosis& d, const EffectInfo* e) {
   return std::find(d.effects.begin(), d.effects.end(), e) != d.effects.end();
 }
@@ -60,6 +65,13 @@ BlindTest read_blind_test(const config::Document& doc, const material::Library& 
   b.truth.noise = t.number("noise");
   b.truth.toe = t.number("toe");
   b.truth.toe_force = t.number("toe_force");
+
+  {
+    Diagnosis truth = b.model;
+    truth.common.insert(truth.common.end(), b.truth.set.begin(), b.truth.set.end());
+    truth.replicate_key.clear(), truth.replicate_values.clear();
+    study::check_runs(point_study(truth, {{{}}}), library);
+  }
 
   b.effects = effect_list(r, "effects");
   b.outside = effect_list(r, "outside");
@@ -107,7 +119,8 @@ BlindResult run_blind_test(const BlindTest& b, const material::Library& library,
   // model before diagnosing it: the recalibrated parameters join every diagnosis' `set`.
   {
     config::Document doc = config::Document::load_file(b.diagnosis_file);
-    doc.apply_override("dataset=" + std::filesystem::absolute(res.sealed.calibration).string());
+    doc.apply_override("dataset=" + quoted(std::filesystem::absolute(res.sealed.calibration)));
+    doc.apply_override("signatures=" + quoted(root / "calibration" / "signatures"));
     doc.apply_override(fmt::format("iterations={}", kCalibrationIterations));
     doc.apply_override("confirm_effects=0");
     Diagnosis d = read_diagnosis(doc, library);
@@ -117,21 +130,26 @@ BlindResult run_blind_test(const BlindTest& b, const material::Library& library,
     const DiagnosisResult r = run_diagnosis(d, library, out / "calibration", control);
     (void)write_report(d, r, out / "calibration");
     const ModelGap& g = r.confirmed.front();
-    if (!g.overrides.empty()) res.calibrated = g.overrides.front();
+    res.calibrated = g.overrides;
+    res.calibrated.resize(b.model.cases.size());
     res.calibration_chi2_base = r.base.chi2, res.calibration_chi2 = g.chi2;
     res.calibration_n = g.n;
   }
-  std::vector<std::string> base_set = b.model.common;
-  base_set.insert(base_set.end(), res.calibrated.begin(), res.calibrated.end());
 
   // Every diagnosis runs on its dataset alone, before the labels are opened.
   std::vector<Diagnosis> diagnoses;
   std::vector<DiagnosisResult> results;
   for (const std::string& id : res.sealed.ids) {
     config::Document doc = config::Document::load_file(b.diagnosis_file);
-    doc.apply_override("dataset=" + (root / "datasets" / id).string());
-    doc.apply_override("signatures=" + (root / "signatures").string());
-    doc.apply_override("set=" + nlohmann::json(base_set).dump());
+    doc.apply_override("dataset=" + quoted(root / "datasets" / id));
+    doc.apply_override("signatures=" + quoted(root / "signatures"));
+    // Each load case's calibrated parameters after its own overrides (its base values may
+    // differ from the others').
+    for (std::size_t c = 0; c < b.model.cases.size(); ++c) {
+      std::vector<std::string> set = b.model.cases[c].set;
+      set.insert(set.end(), res.calibrated[c].begin(), res.calibrated[c].end());
+      doc.apply_override(fmt::format("load_cases[{}].set={}", c, nlohmann::json(set).dump()));
+    }
     Diagnosis d = read_diagnosis(doc, library);
     d.workers = b.workers;
     if (control.on_stage) control.on_stage("diagnosis of " + id, -1);

@@ -134,8 +134,8 @@ struct BlindOutcome {
 struct BlindResult {
   SealedSet sealed;
   /// The diagnosis' base model calibrated to the null calibration dataset (the overrides it
-  /// adds to every load case), and its χ² before and after.
-  std::vector<std::string> calibrated;
+  /// adds to each load case), and its χ² before and after.
+  std::vector<std::vector<std::string>> calibrated;  ///< per load case
   double calibration_chi2_base = 0.0, calibration_chi2 = 0.0;
   int calibration_n = 0;
   std::vector<TruthLabel> labels;

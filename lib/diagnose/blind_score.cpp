@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 #include <fmt/format.h>
+
+#include "io/atomic_file.h"
 
 namespace stalk::diagnose {
 namespace {
@@ -84,7 +85,8 @@ BlindScore score_blind_test(const BlindTest& b, const BlindResult& r) {
   s.strength_error = median(errors), s.linear_strength_error = median(linear_errors);
   s.top1_met = s.top1.total > 0 && s.top1.value() >= b.targets.top1;
   s.top3_met = s.top3.total > 0 && s.top3.value() >= b.targets.top3;
-  s.null_met = s.null_false_positive.value() <= b.targets.null_false_positive;
+  s.null_met = s.null_false_positive.total > 0 &&
+               s.null_false_positive.value() <= b.targets.null_false_positive;
   s.closure_met = s.closure_n > 0 && s.closure_ratio >= b.targets.closure_ratio;
   return s;
 }
@@ -216,9 +218,9 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
   md += fmt::format(
       "The diagnosis' base model was first calibrated to the null calibration dataset "
       "(truth/calibration, its own specimens): χ² {:.1f} → {:.1f} over {} rows "
-      "([report](calibration/report.md)); every diagnosis starts from it: `{}`.\n\n",
+      "([report](calibration/report.md)); every diagnosis starts from it (load case 1: `{}`).\n\n",
       r.calibration_chi2_base, r.calibration_chi2, r.calibration_n,
-      fmt::join(r.calibrated, "`, `"));
+      r.calibrated.empty() ? "" : fmt::format("{}", fmt::join(r.calibrated.front(), "`, `")));
   md += "## Score\n\n| measure | value | target |\n|---|---|---|\n";
   const auto row = [&](const std::string& what, const std::string& value, const std::string& t) {
     md += fmt::format("| {} | {} | {} |\n", what, value, t);
@@ -294,8 +296,8 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
         o.oracle ? fmt::format("{:.4g}", o.oracle_strength) : "");
   }
   std::filesystem::create_directories(out);
-  std::ofstream(out / "report.md") << md;
-  std::ofstream(out / "score.json") << blind_json(b, r, s).dump(2) << "\n";
+  io::write_atomic(out / "report.md", md);
+  io::write_atomic(out / "score.json", blind_json(b, r, s).dump(2) + "\n");
 }
 
 }  // namespace stalk::diagnose

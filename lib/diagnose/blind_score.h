@@ -5,10 +5,10 @@
 //   null false positives   null datasets whose verdict names an effect
 //   unexplained recall     outside datasets whose verdict is "unexplained"
 //   closure ratio  the reported model's gap closure over the oracle's (the model recalibrated
-//                  with the true effect), mean over the effect datasets whose oracle closes
-//                  some of the gap
+//                  with the true effect), mean over the effect datasets at min_level or more
+//                  whose oracle closes some of the gap
 //   strength error |s − s_true|/s_true of the oracle's recalibrated strength and of the
-//                  attribution's linear ŝ, median
+//                  attribution's linear ŝ, median over the same datasets
 // The confusion matrix counts each truth (effect, none, outside effect) against the verdict's
 // outcome (the effect named, or consistent, unexplained, undetermined).
 #pragma once

@@ -90,7 +90,8 @@ std::string last_part(const std::string& key) {
 study::Study point_study(const Diagnosis& d,
                          const std::vector<std::vector<std::vector<std::string>>>& points) {
   study::Study s;
-  s.name = d.name, s.folder = d.folder, s.common = d.common, s.workers = d.workers;
+  s.name = d.name, s.folder = d.folder, s.common = d.common;
+  s.workers = d.workers > 0 ? d.workers : study::every_core_workers();
   for (const DiagnosisCase& c : d.cases)
     s.load_cases.push_back(c.load_case), s.case_sets.push_back(c.set);
   const std::size_t n_rep = std::max<std::size_t>(1, d.replicate_values.size());

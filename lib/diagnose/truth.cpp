@@ -14,6 +14,7 @@
 #include "base/sha256.h"
 #include "diagnose/blind.h"
 #include "diagnose/evaluate.h"
+#include "io/atomic_file.h"
 #include "loadcase/curve_file.h"
 
 namespace stalk::diagnose {
@@ -207,13 +208,7 @@ FeatureValues run_features(const std::filesystem::path& dir, const BlindTest& b,
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
   std::filesystem::create_directories(file.parent_path());
-  const std::filesystem::path tmp = file.string() + ".part";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, file);
+  io::write_atomic(file, text);
 }
 
 /// Writes a dataset of the truth's runs: per load case, metadata.yaml and one recorded curve
@@ -358,10 +353,10 @@ std::vector<EffectScale> effect_scales(const BlindTest& b, const TruthModel& t,
     const double level =
         rs.level(t, features_at(scale_folder, at_reference[k], truths[k], reference[k]), &sc.row);
     if (!(level > 0))
-      throw base::InputError({b.diagnosis_file.string()}, "effects",
-                             fmt::format("{} changes no compared feature of the truth model in "
-                                         "these load cases: it cannot be set to a level in SDs",
-                                         sc.effect));
+      throw std::runtime_error(fmt::format(
+          "blind test {}: truth effect {} changes no compared feature of the truth model in "
+          "these load cases, so no strength gives it a level in SDs: leave it out",
+          b.name, sc.effect));
     sc.per_sd = reference[k] / level;
     scales.push_back(sc);
   }
@@ -381,9 +376,9 @@ std::vector<EffectScale> effect_scales(const BlindTest& b, const TruthModel& t,
       EffectScale& sc = scales[k];
       const double reached = rs.level(t, features_at(f, at[k], truths[k], linear[k]), nullptr);
       // The correction at most ×4 either way, within the range and where the model builds.
-      double strength =
-          reached > 0 ? linear[k] * std::clamp(b.levels[l] / reached, 0.25, 4.0) : linear[k];
-      bool clamped = strength > 0.9 * truths[k]->highest;
+      const double ratio = reached > 0 ? b.levels[l] / reached : 4.0;
+      double strength = linear[k] * std::clamp(ratio, 0.25, 4.0);
+      bool clamped = ratio < 0.25 || ratio > 4.0 || strength > 0.9 * truths[k]->highest;
       if (clamped) strength = 0.9 * truths[k]->highest;
       if (const double ok = buildable(b, t, library, truths[k], strength); ok != strength)
         strength = ok, clamped = true;
@@ -475,6 +470,14 @@ SealedSet make_truth_datasets(const BlindTest& b, const material::Library& libra
   write_text(out / "labels.sha256", sealed.hash + "  labels.json\n");
   if (control.on_stage) control.on_stage("labels sealed, sha256 " + sealed.hash, -1);
 
+  // A folder of an earlier, larger blind test keeps no dataset, diagnosis or oracle of its own.
+  for (const char* stage : {"datasets", "diagnoses", "oracle"})
+    if (std::filesystem::is_directory(out / stage))
+      for (const auto& entry : std::filesystem::directory_iterator(out / stage))
+        if (std::none_of(labels.begin(), labels.end(),
+                         [&](const TruthLabel& l) { return entry.path().filename() == l.id; }))
+          std::filesystem::remove_all(entry.path());
+
   // The truth runs: per dataset, per specimen, every load case.
   const int n_cases = static_cast<int>(t.d.cases.size());
   const int n_spec = b.truth.specimens;
@@ -518,10 +521,15 @@ SealedSet make_truth_datasets(const BlindTest& b, const material::Library& libra
 
 std::vector<TruthLabel> open_labels(const std::filesystem::path& out, const std::string& hash) {
   std::ifstream f(out / "labels.json", std::ios::binary);
+  if (!f) throw std::runtime_error((out / "labels.json").string() + ": the sealed labels are gone");
   const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  if (base::sha256_hex(text) != hash)
+  std::ifstream seal(out / "labels.sha256");
+  std::string sealed_hash;
+  seal >> sealed_hash;
+  if (base::sha256_hex(text) != hash || sealed_hash != hash)
     throw std::runtime_error(fmt::format(
-        "{}: its sha256 is not the {} sealed before the diagnoses ran: the labels have changed",
+        "{}: its sha256 (or labels.sha256) is not the {} sealed before the diagnoses ran: the "
+        "labels have changed",
         (out / "labels.json").string(), hash));
   std::vector<TruthLabel> labels;
   for (const auto& j : nlohmann::json::parse(text))

@@ -101,6 +101,11 @@ StudyFactor read_factor(const config::Reader& f) {
   return sf;
 }
 
+int every_core_workers() {
+  // Under mpirun one worker per rank (mpirun places the ranks on the cores).
+  return this_rank().size > 1 ? 1 : omp_get_num_procs();
+}
+
 Study read_study(const config::Document& doc) {
   const config::Reader r(doc, study_schema());
   Study s;
@@ -110,8 +115,7 @@ Study read_study(const config::Document& doc) {
   if (s.load_cases.empty()) r.fail("load_cases", "expected at least one load case");
   s.common = r.has("set") ? r.text_list("set") : std::vector<std::string>{};
   s.workers = static_cast<int>(r.integer("workers"));
-  // 0: every core; under mpirun one worker per rank (mpirun places the ranks on the cores).
-  if (s.workers == 0) s.workers = this_rank().size > 1 ? 1 : omp_get_num_procs();
+  if (s.workers == 0) s.workers = every_core_workers();
   if (r.has("factors"))
     for (const config::Reader& f : r.list("factors")) {
       StudyFactor sf = read_factor(f);

@@ -84,6 +84,9 @@ doe::CcdOptions read_ccd_options(const config::Reader& d);
 /// range, a value that is not a quantity, or units that differ.
 StudyFactor read_factor(const config::Reader& f);
 
+/// The workers of `workers: 0`: every core, or one under mpirun (one per rank).
+int every_core_workers();
+
 /// Reads a study and expands its runs; InputError on bad input (unknown key, empty range, ...).
 Study read_study(const config::Document& doc);
 

@@ -55,7 +55,8 @@ TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and th
   // The calibration to the null specimens removes most of the particle-size gap.
   const nlohmann::json& cal = score["calibration"];
   CHECK(cal["chi2"].get<double>() < 0.05 * cal["chi2_base"].get<double>());
-  CHECK(cal["set"].size() == 5);
+  REQUIRE(cal["set"].size() == 2);
+  CHECK(cal["set"][0].size() == 5);
 
   REQUIRE(score["datasets"].size() == 4);
   int nulls = 0, compliance = 0;

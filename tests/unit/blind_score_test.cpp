@@ -35,6 +35,7 @@ TEST_CASE("the sealed labels are refused once changed", "[blind]") {
       "\n";
   std::ofstream(dir / "labels.json") << text;
   const std::string hash = base::sha256_hex(text);
+  std::ofstream(dir / "labels.sha256") << hash << "  labels.json\n";
   const std::vector<TruthLabel> labels = open_labels(dir, hash);
   REQUIRE(labels.size() == 1);
   CHECK(labels[0].id == "D01");
