@@ -90,8 +90,10 @@ struct BlindSchemas {
     blind.text("diagnosis")
         .required()
         .doc(
-            "The diagnosis file run on every dataset, relative to this file (its `dataset` and "
-            "`signatures` are replaced; its base model, load cases and features are the test's).");
+            "The diagnosis file run on every dataset, relative to this file (its `dataset`, "
+            "`signatures` and `workers` are replaced and the base model's calibration is added "
+            "to each load case's `set`; its base model, load cases and features are the "
+            "test's).");
     blind.map("truth", truth).doc("The truth models and the lab's scatter.");
     blind.text_list("effects").doc(
         "Truth effects from the diagnosis' effects, one per dataset (default: none).");
