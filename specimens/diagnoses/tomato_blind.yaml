@@ -1,8 +1,10 @@
 # The diagnosis of the blind tests (specimens/blind/): a coarse tomato model (particle radius
 # 1 mm) with weak bonds (σc = τc = 1 MPa), so that tension and axial compression fail within a
-# few millimetres and the curve up to its peak is compared (the onset of non-linearity is left
-# out: in brittle tension it is the peak itself). `stalk blind-test` replaces its
-# dataset with each generated one; on its own it runs against the tutorial's example dataset.
+# few millimetres and the curve up to its peak is compared. The onset of non-linearity is left
+# out: in brittle tension it is the peak itself. The machine's stops lie well past the peaks,
+# which the force's fall ends (stop.drop_to), so that a fixture compliance in series never
+# hides a peak behind the stop. `stalk blind-test` replaces its dataset with each generated
+# one; on its own it runs against the tutorial's example dataset.
 name: tomato_blind
 description: "Coarse weak-bond model: tension and axial compression to failure"
 dataset: ../datasets/tomato_example
@@ -12,11 +14,11 @@ set:
   - "specimen.bonds.critical_normal_stress=1 MPa"
   - "specimen.bonds.critical_shear_stress=1 MPa"
 load_cases:
-  - {data: tension, case: tension, set: ["stop.displacement=6 mm", "stop.drop_to=0.8"]}
-  - {data: compress, case: compress, set: ["stop.displacement=4 mm", "stop.drop_to=0.8"]}
+  - {data: tension, case: tension, set: ["stop.displacement=8 mm", "stop.drop_to=0.8"]}
+  - {data: compress, case: compress, set: ["stop.displacement=7 mm", "stop.drop_to=0.8"]}
 features: [initial_stiffness, peak_force, peak_displacement, work_to_peak]
 # Every effect of the library but taper, the blind tests' outside truth.
 effects: [bast_core_stiffness, bast_core_strength, weak_interface, node_at_load, bond_damping,
           strength_scatter, ellipticity, fixture_compliance]
 confirm_effects: 1
-iterations: 0
+iterations: 1
