@@ -1,7 +1,7 @@
 # The full blind test (a benchmark, not a CI test; its figures are in docs/validation.md): five
 # effects of the library and one outside it at 1, 2 and 4 replicate SDs, six null datasets;
 # truth particles of 1.1 mm against the diagnosis' 1.0 mm, with specimen scatter, a seating toe
-# and force noise. About 25 minutes on 2 cores.
+# and force noise. About an hour on 2 cores.
 name: tomato_blind
 description: "Full blind test: five library effects and taper (outside the library) at 1, 2 and 4 SD, six nulls"
 diagnosis: ../diagnoses/tomato_blind.yaml
