@@ -47,6 +47,7 @@ void run_blind_command(BlindOptions& o) {
   control.interrupt = &interrupt_flag();
   control.on_stage = print_stage;
   control.on_run = run_printer(o.quiet);
+  control.command = "stalk blind-test";
   catch_interrupt();
   const diagnose::BlindResult res = diagnose::run_blind_test(b, library, out, control);
   release_interrupt();

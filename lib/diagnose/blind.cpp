@@ -17,20 +17,6 @@ namespace {
 constexpr int kCalibrationIterations = 3;
 
 /// The effects named under `key`, each of the library.
-std::vector<const EffectInfo*> effect_list(const config::Reader& r, const std::string& key) {
-  std::vector<const EffectInfo*> out;
-  if (!r.has(key)) return out;
-  for (const std::string& name : r.text_list(key)) {
-    const EffectInfo* e = find_effect(name);
-    if (e == nullptr)
-      r.fail(key, fmt::format("expected an effect of the library, found '{}'", name));
-    if (std::find(out.begin(), out.end(), e) != out.end())
-      r.fail(key, fmt::format("{} is named twice", name));
-    out.push_back(e);
-  }
-  return out;
-}
-
 /// A path as a YAML scalar (JSON's string syntax is YAML's double-quoted one).
 std::string quoted(const std::filesystem::path& p) {
   return nlohmann::json(p.string()).dump();
@@ -73,8 +59,8 @@ BlindTest read_blind_test(const config::Document& doc, const material::Library& 
     study::check_runs(point_study(truth, {{{}}}), library);
   }
 
-  b.effects = effect_list(r, "effects");
-  b.outside = effect_list(r, "outside");
+  b.effects = read_effect_list(r, "effects");
+  b.outside = read_effect_list(r, "outside");
   for (const EffectInfo* e : b.effects)
     if (!has_effect(b.model, e))
       r.fail("effects", fmt::format("{} is not among the diagnosis' effects: name it under "

@@ -15,7 +15,8 @@
 //     toe: 0.1 mm                               # mean seating toe
 //   effects: [fixture_compliance, weak_interface]   # truths in the diagnosis' library
 //   outside: [taper]                                # truths the diagnosis' effects lack
-//   levels: [1, 2, 4]                               # strengths, in replicate SDs
+//   levels: [1, 2, 4]                               # strengths, in replicate SDs of the
+//                                                   # change recalibration cannot absorb
 //   nulls: 4
 //   seed: 1
 //
@@ -28,6 +29,8 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <Eigen/Dense>
 
 #include "config/document.h"
 #include "diagnose/diagnosis.h"
@@ -75,7 +78,7 @@ struct TruthLabel {
   std::string id;      ///< D01, D02, ...: the order is shuffled by the seed
   std::string kind;    ///< effect, null or outside
   std::string effect;  ///< its name ("" for null)
-  double level = 0.0;  ///< in replicate SDs (the strength's, linear in the truth's sensitivity)
+  double level = 0.0;  ///< in replicate SDs, of what recalibration cannot absorb (theory §24.2)
   double strength = 0.0;
   bool clamped = false;  ///< the level asked for lay beyond the effect's range
   std::uint64_t seed = 0;
@@ -104,6 +107,11 @@ struct SealedSet {
 /// when run again) and writes labels.json and labels.sha256 before them.
 SealedSet make_truth_datasets(const BlindTest& b, const material::Library& library,
                               const std::filesystem::path& out, const DiagnosisControl& control);
+
+/// What of a shift d (rows, each in its replicate SD) recalibration cannot take up: d less its
+/// least-squares fit by the columns of J (the absorbed parameters' sensitivities, same units;
+/// rank-deficient allowed). Its norm is a truth's level (theory §24.2).
+Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j);
 
 /// What the lab records of a simulated curve: δ' = δ + c F + t (1 − e^{−F⁺/F_t}) (a fixture
 /// compliance c, a seating toe t with F_t = toe_force · F_peak), rows that spring back

@@ -102,8 +102,9 @@ struct BlindSchemas {
     blind.text_list("levels")
         .fallback("[1, 2, 4]")
         .doc(
-            "Strengths of every truth effect, in replicate SDs: the strength that moves the most "
-            "sensitive row by that many SDs, linear in the truth's sensitivity.");
+            "Strengths of every truth effect, in replicate SDs: the strength whose change of the "
+            "compared rows, less what recalibrating the base parameters absorbs, has that norm "
+            "(each row in its replicate SD).");
     blind.integer("nulls").at_least(0).at_most(100).fallback("2").doc("Datasets with no effect.");
     blind.integer("seed").at_least(0).at_most(1000000).fallback("1").doc(
         "Seed of the datasets' order, scatter, toe and noise.");

@@ -248,10 +248,13 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
     md += fmt::format("| {:.3g} | {} | {} | {} |\n", level, percent(x),
                       percent(s.top3_by_level.at(level)), percent(s.named_by_level.at(level)));
   md +=
-      "\n## Strengths\n\nEach truth effect's strength per replicate SD, linear: min over the "
-      "rows of SD/|∂y/∂s|, the null specimens' scatter against the nominal truth model's change "
-      "at the effect's reference strength; then per level k one run at s_lin = k · per SD, the "
-      "level L it reaches, and s = s_lin k / L.\n\n| effect | strength per SD | deciding row "
+      "\n## Strengths\n\nA level counts what recalibration cannot absorb: the nominal truth "
+      "model's change of the compared rows, each in its replicate SD (the null specimens'), "
+      "less its least-squares fit by the absorbed base parameters' sensitivities; L is the "
+      "norm of the rest. Each truth effect's strength per SD, linear, is its reference strength "
+      "over L there; then per level k one run at s_lin = k · per SD, the level L it reaches, "
+      "and s = s_lin k / L. The row named is the one with the largest share of the rest.\n\n"
+      "| effect | strength per SD | largest row "
       "| per level: s_lin → L → s |\n|---|---|---|---|\n";
   for (const EffectScale& sc : r.sealed.scales) {
     std::vector<std::string> per;

@@ -153,6 +153,24 @@ double base_value(const Diagnosis& d, int c, const std::string& key,
   return q.value;
 }
 
+std::vector<const EffectInfo*> read_effect_list(const config::Reader& r, const std::string& key) {
+  std::vector<const EffectInfo*> out;
+  if (!r.has(key)) return out;
+  for (const std::string& name : r.text_list(key)) {
+    const EffectInfo* e = find_effect(name);
+    if (e == nullptr) {
+      std::string names;
+      for (const EffectInfo& k : effect_library())
+        names += (names.empty() ? "" : ", ") + std::string(k.name);
+      r.fail(key, fmt::format("expected effects of the library ({}), found '{}'", names, name));
+    }
+    if (std::find(out.begin(), out.end(), e) != out.end())
+      r.fail(key, fmt::format("expected each effect once, found {} twice", name));
+    out.push_back(e);
+  }
+  return out;
+}
+
 Diagnosis read_diagnosis_model(const config::Document& doc, const material::Library& library) {
   const config::Reader r(doc, diagnosis_schema());
   Diagnosis d;
@@ -217,21 +235,12 @@ Diagnosis read_diagnosis_model(const config::Document& doc, const material::Libr
     }
 
   if (r.has("effects")) {
-    for (const std::string& name : r.text_list("effects")) {
-      const EffectInfo* e = find_effect(name);
-      if (e == nullptr) {
-        std::string names;
-        for (const EffectInfo& k : effect_library())
-          names += (names.empty() ? "" : ", ") + std::string(k.name);
-        r.fail("effects",
-               fmt::format("expected effects of the library ({}), found '{}'", names, name));
-      }
-      d.effects.push_back(e);
-    }
+    d.effects = read_effect_list(r, "effects");
   } else {
     for (const EffectInfo& e : effect_library())
       d.effects.push_back(&e);
   }
+  if (r.has("features")) d.features = r.text_list("features");
   return d;
 }
 
@@ -243,8 +252,7 @@ Diagnosis read_diagnosis(const config::Document& doc, const material::Library& l
   Diagnosis d = read_diagnosis_model(doc, library);
   d.dataset = read_dataset(data, d.feature_options);
 
-  const std::vector<std::string> wanted =
-      r.has("features") ? r.text_list("features") : std::vector<std::string>{};
+  const std::vector<std::string>& wanted = d.features;
   const std::vector<config::Reader> cases = r.list("load_cases");
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const config::Reader& c = cases[i];

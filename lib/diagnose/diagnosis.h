@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "config/document.h"
+#include "config/reader.h"
 #include "diagnose/dataset.h"
 #include "diagnose/effects.h"
 #include "diagnose/gap.h"
@@ -51,6 +52,7 @@ struct Diagnosis {
   std::vector<DiagnosisCase> cases;
   std::vector<AbsorbParameter> absorb;
   std::vector<const EffectInfo*> effects;
+  std::vector<std::string> features;  ///< `features`: the quantities compared (empty: all)
   std::string replicate_key;
   std::vector<std::string> replicate_values;
   double alpha = 0.05;
@@ -66,6 +68,10 @@ struct Diagnosis {
 /// Reads a diagnosis' model alone: its load cases (each read and checked with its overrides),
 /// base parameters and effects; no dataset is read and no case has quantities yet.
 Diagnosis read_diagnosis_model(const config::Document& doc, const material::Library& library);
+
+/// The effects listed under `key` (none when it is absent), each one of the library and none
+/// named twice; otherwise the key's error.
+std::vector<const EffectInfo*> read_effect_list(const config::Reader& r, const std::string& key);
 
 /// Reads a diagnosis and its dataset and checks every load case with its overrides (nothing
 /// runs): a dataset load case the diagnosis pairs with a model of another test, a quantity

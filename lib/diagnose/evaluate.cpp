@@ -82,7 +82,7 @@ std::vector<study::RunRecord> Evaluator::run(const study::Study& s,
   std::vector<study::RunRecord> records = study::run_study(s, library_, folder, sc);
   if (control.interrupt != nullptr && control.interrupt->load())
     throw std::runtime_error(
-        fmt::format("interrupted in {}: run `stalk diagnose` again to resume", stage));
+        fmt::format("interrupted in {}: run `{}` again to resume", stage, control.command));
   return records;
 }
 

@@ -67,6 +67,7 @@ struct DiagnosisControl {
   const std::atomic<bool>* interrupt = nullptr;
   std::function<void(const std::string& stage, int runs)> on_stage;
   std::function<void(const study::RunRecord&, int done, int total)> on_run;
+  std::string command = "stalk diagnose";  ///< named by the interrupt's message, to resume
 };
 
 /// Runs the diagnosis into `out`; std::runtime_error when interrupted (run again to resume) or

@@ -9,9 +9,11 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
 #include "base/sha256.h"
+#include "base/splitmix.h"
 #include "diagnose/blind.h"
 #include "diagnose/evaluate.h"
 #include "io/atomic_file.h"
@@ -25,12 +27,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// calibration and the replicate SDs of the levels both come from it.
 constexpr int kCalibrationFactor = 2;
 
-/// splitmix64 of a and b: independent seeds for every dataset, load case and specimen.
+/// splitmix64 of a golden-ratio combination of a and b: independent seeds for every dataset,
+/// load case and specimen.
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  std::uint64_t z = a * 0x9e3779b97f4a7c15ULL + b + 0x632be59bd9b4e019ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
+  return base::splitmix64(a * 0x9e3779b97f4a7c15ULL + b +
+                          (0x632be59bd9b4e019ULL - 0x9e3779b97f4a7c15ULL));
 }
 
 /// U(0, 1) from the top 53 bits, and N(0, 1) by Box–Muller: the same numbers on every
@@ -180,15 +181,12 @@ double buildable(const BlindTest& b, const TruthModel& t, const material::Librar
 
 /// The features the diagnosis compares of load case c: its `features`, else every one.
 std::vector<int> compared_features(const BlindTest& b) {
-  const config::Document doc = config::Document::load_file(b.diagnosis_file);
   std::vector<int> out;
-  if (doc.root()["features"]) {
-    for (const auto& n : doc.root()["features"])
-      if (const int f = feature_index(n.as<std::string>()); f >= 0) out.push_back(f);
-  } else {
+  for (const std::string& name : b.model.features)
+    if (const int f = feature_index(name); f >= 0) out.push_back(f);
+  if (b.model.features.empty())
     for (int f = 0; f < n_features; ++f)
       out.push_back(f);
-  }
   return out;
 }
 
@@ -245,25 +243,47 @@ void write_dataset(const BlindTest& b, const TruthModel& t, const std::filesyste
   }
 }
 
-/// The level of a point in replicate SDs: max over the compared rows of |y − y₀|/SD against
-/// the nominal truth model, the row that decides in `row`.
+/// The level of a point in replicate SDs: the shift of the compared rows from the nominal
+/// truth model, each row in its replicate SD, that recalibrating the absorbed base parameters
+/// cannot take up. d_i = (y_i − y₀_i)/SD_i; J the rows' change per unit log-parameter (same
+/// units); L = ‖d − J J⁺ d‖₂ over the rows where d and J are finite. `row` names the row with
+/// the largest share of what is left.
 struct RowScale {
   std::vector<int> features;
-  std::vector<FeatureValues> base, sd;  ///< per load case
+  std::vector<FeatureValues> base, sd;          ///< per load case
+  std::vector<std::vector<FeatureValues>> jac;  ///< per absorbed parameter, per load case
 
   double level(const TruthModel& t, const std::vector<FeatureValues>& with,
                std::string* row) const {
-    double most = 0.0;
+    std::vector<double> d;
+    std::vector<std::pair<std::size_t, std::size_t>> at;
+    std::vector<std::vector<double>> j_rows;
     for (std::size_t c = 0; c < base.size(); ++c)
       for (const int f : features) {
         const auto k = static_cast<std::size_t>(f);
-        const double z = std::abs(with[c][k] - base[c][k]) / sd[c][k];
-        if (std::isfinite(z) && sd[c][k] > 0 && z > most) {
-          most = z;
-          if (row != nullptr) *row = fmt::format("{} {}", t.d.cases[c].data, kFeatures[k].name);
-        }
+        const double z = (with[c][k] - base[c][k]) / sd[c][k];
+        if (!std::isfinite(z) || !(sd[c][k] > 0)) continue;
+        std::vector<double> jr;
+        for (const auto& column : jac)
+          jr.push_back(column[c][k]);
+        if (!std::all_of(jr.begin(), jr.end(), [](double v) { return std::isfinite(v); })) continue;
+        d.push_back(z), at.emplace_back(c, k), j_rows.push_back(jr);
       }
-    return most;
+    if (d.empty()) return 0.0;
+    const auto n = static_cast<Eigen::Index>(d.size());
+    const Eigen::VectorXd dv = Eigen::Map<const Eigen::VectorXd>(d.data(), n);
+    Eigen::MatrixXd j(n, static_cast<Eigen::Index>(jac.size()));
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index p = 0; p < j.cols(); ++p)
+        j(i, p) = j_rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
+    const Eigen::VectorXd left = unabsorbed(dv, j);
+    if (row != nullptr) {
+      Eigen::Index most = 0;
+      left.cwiseAbs().maxCoeff(&most);
+      const auto [c, k] = at[static_cast<std::size_t>(most)];
+      *row = fmt::format("{} {}", t.d.cases[c].data, kFeatures[k].name);
+    }
+    return left.norm();
   }
 };
 
@@ -312,6 +332,19 @@ std::vector<EffectScale> effect_scales(const BlindTest& b, const TruthModel& t,
   for (const EffectInfo* e : truths)
     reference.push_back(e->reference);
   const std::vector<int> at_reference = effect_points(reference, points);
+  // Each absorbed parameter one step up (the diagnosis' own steps): the truth's sensitivities.
+  const int first_parameter = static_cast<int>(points.size());
+  const auto n_absorb = static_cast<Eigen::Index>(t.d.absorb.size());
+  std::vector<double> log_steps;
+  for (Eigen::Index j = 0; j < n_absorb; ++j) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n_absorb);
+    log_steps.push_back(std::log1p(t.d.absorb[static_cast<std::size_t>(j)].step));
+    x(j) = log_steps.back();
+    std::vector<std::vector<std::string>> per_case;
+    for (int c = 0; c < n_cases; ++c)
+      per_case.push_back(ev.parameters(c, x));
+    points.push_back(per_case);
+  }
   const int first_specimen = static_cast<int>(points.size());
   const int n_null = kCalibrationFactor * b.truth.specimens;
   for (int i = 0; i < n_null; ++i) {
@@ -346,6 +379,17 @@ std::vector<EffectScale> effect_scales(const BlindTest& b, const TruthModel& t,
     }
     rs.sd.push_back(sd);
   }
+  for (Eigen::Index j = 0; j < n_absorb; ++j) {
+    std::vector<FeatureValues> column =
+        features_at(scale_folder, first_parameter + static_cast<int>(j), nullptr, 0.0);
+    for (int c = 0; c < n_cases; ++c)
+      for (std::size_t f = 0; f < column[static_cast<std::size_t>(c)].size(); ++f) {
+        const auto cc = static_cast<std::size_t>(c);
+        column[cc][f] = (column[cc][f] - rs.base[cc][f]) / rs.sd[cc][f] /
+                        log_steps[static_cast<std::size_t>(j)];
+      }
+    rs.jac.push_back(column);
+  }
   std::vector<EffectScale> scales;
   for (std::size_t k = 0; k < truths.size(); ++k) {
     EffectScale sc;
@@ -355,7 +399,9 @@ std::vector<EffectScale> effect_scales(const BlindTest& b, const TruthModel& t,
     if (!(level > 0))
       throw std::runtime_error(fmt::format(
           "blind test {}: truth effect {} changes no compared feature of the truth model in "
-          "these load cases, so no strength gives it a level in SDs: leave it out",
+          "these load cases beyond what recalibrating the base parameters absorbs, so no "
+          "strength gives it a level in SDs: leave it out, or add a load case that tells it "
+          "from the base parameters",
           b.name, sc.effect));
     sc.per_sd = reference[k] / level;
     scales.push_back(sc);
@@ -388,6 +434,15 @@ std::vector<EffectScale> effect_scales(const BlindTest& b, const TruthModel& t,
   }
   return scales;
 }
+
+}  // namespace
+
+Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j) {
+  if (j.cols() == 0) return d;
+  return d - j * j.completeOrthogonalDecomposition().solve(d);
+}
+
+namespace {
 
 nlohmann::json label_json(const TruthLabel& l) {
   return {{"id", l.id},       {"kind", l.kind},         {"effect", l.effect},

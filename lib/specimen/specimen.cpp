@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "base/error.h"
+#include "base/splitmix.h"
 #include "neighbor/cell_grid.h"
 #include "neighbor/plane_hash.h"
 #include "specimen/cross_section.h"
@@ -21,13 +22,6 @@ namespace {
 
 using base::Vec2;
 using base::Vec3;
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
 
 int layer_id(std::vector<std::string>& names, const std::string& name) {
   auto it = std::find(names.begin(), names.end(), name);
@@ -306,7 +300,7 @@ void check_diaphragms(const Specimen& s) {
 }  // namespace
 
 double scatter_uniform(std::uint64_t seed, std::uint64_t index, std::uint64_t stream) {
-  const std::uint64_t x = splitmix64(splitmix64(seed ^ (stream << 56)) ^ index);
+  const std::uint64_t x = base::splitmix64(base::splitmix64(seed ^ (stream << 56)) ^ index);
   return static_cast<double>(x >> 11) * 0x1.0p-53;
 }
 

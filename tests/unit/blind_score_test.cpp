@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "base/sha256.h"
+#include "base/splitmix.h"
 #include "diagnose/blind.h"
 #include "diagnose/blind_score.h"
 #include "diagnose/features.h"
@@ -25,6 +26,33 @@ TEST_CASE("SHA-256 of the FIPS 180-4 examples", "[blind]") {
         "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
   CHECK(base::sha256_hex(std::string(1000000, 'a')) ==
         "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST_CASE("splitmix64 gives the reference generator's outputs", "[blind]") {
+  // The reference generator (Vigna's splitmix64.c) from state 0: each output is the mix of the
+  // state after one more golden-ratio increment.
+  CHECK(base::splitmix64(0) == 0xe220a8397b1dcdafULL);
+  CHECK(base::splitmix64(0x9e3779b97f4a7c15ULL) == 0x6e789e6aa1b965f4ULL);
+  CHECK(base::splitmix64(2 * 0x9e3779b97f4a7c15ULL) == 0x06c45d188009454fULL);
+}
+
+TEST_CASE("a truth's level is what the absorbed parameters cannot imitate", "[blind]") {
+  // Two absorbed parameters, the second a multiple of the first (rank 1), over four rows.
+  Eigen::MatrixXd j(4, 2);
+  j << 1, 2, 1, 2, 0, 0, 0, 0;
+  // A shift the parameters imitate exactly has no level, however large.
+  const Eigen::Vector4d absorbed(7.0, 7.0, 0.0, 0.0);
+  CHECK(diagnose::unabsorbed(absorbed, j).norm() == Approx(0.0).margin(1e-12));
+  // The rest of a shift is its part orthogonal to the columns: here (−1, 1, 3, 0) of
+  // (4, 6, 3, 0), so the level is √11.
+  const Eigen::Vector4d shift(4.0, 6.0, 3.0, 0.0);
+  const Eigen::VectorXd left = diagnose::unabsorbed(shift, j);
+  CHECK(left(0) == Approx(-1.0));
+  CHECK(left(1) == Approx(1.0));
+  CHECK(left(2) == Approx(3.0));
+  CHECK(left.norm() == Approx(std::sqrt(11.0)));
+  // With no absorbed parameters every SD of the shift counts.
+  CHECK(diagnose::unabsorbed(shift, Eigen::MatrixXd(4, 0)).norm() == Approx(std::sqrt(61.0)));
 }
 
 TEST_CASE("the sealed labels are refused once changed", "[blind]") {
