@@ -83,7 +83,6 @@ inline specimen::Specimen build_document(const config::Document& doc) {
   return specimen::build(specimen::read_spec(doc, material::Library()));
 }
 
-/// A fresh, empty folder for one test, unique to this process so suites can run side by side.
 /// The JSON document of a file the test requires.
 inline nlohmann::json read_json(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -91,6 +90,7 @@ inline nlohmann::json read_json(const std::filesystem::path& p) {
   return nlohmann::json::parse(in);
 }
 
+/// A fresh, empty folder for one test, unique to this process so suites can run side by side.
 inline std::filesystem::path fresh_folder(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("stalk-test-" + std::to_string(::getpid()) + "-" + name);
