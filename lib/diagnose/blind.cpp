@@ -16,7 +16,6 @@ namespace {
 /// Gauss–Newton steps of the base model's calibration to the null specimens.
 constexpr int kCalibrationIterations = 3;
 
-/// The effects named under `key`, each of the library.
 /// A path as a YAML scalar (JSON's string syntax is YAML's double-quoted one).
 std::string quoted(const std::filesystem::path& p) {
   return nlohmann::json(p.string()).dump();

@@ -109,8 +109,9 @@ SealedSet make_truth_datasets(const BlindTest& b, const material::Library& libra
                               const std::filesystem::path& out, const DiagnosisControl& control);
 
 /// What of a shift d (rows, each in its replicate SD) recalibration cannot take up: d less its
-/// least-squares fit by the columns of J (the absorbed parameters' sensitivities, same units;
-/// rank-deficient allowed). Its norm is a truth's level (theory §24.2).
+/// least-squares fit by the columns of J (the absorbed parameters' sensitivities, same units),
+/// on the column basis and rank rule of the diagnosis' own pseudo_inverse (attribution.h), so
+/// a rank-deficient J is allowed. Its norm is a truth's level (theory §24.2).
 Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j);
 
 /// What the lab records of a simulated curve: δ' = δ + c F + t (1 − e^{−F⁺/F_t}) (a fixture

@@ -14,6 +14,7 @@
 
 #include "base/sha256.h"
 #include "base/splitmix.h"
+#include "diagnose/attribution.h"
 #include "diagnose/blind.h"
 #include "diagnose/evaluate.h"
 #include "io/atomic_file.h"
@@ -179,7 +180,7 @@ double buildable(const BlindTest& b, const TruthModel& t, const material::Librar
   return s;
 }
 
-/// The features the diagnosis compares of load case c: its `features`, else every one.
+/// The features the diagnosis compares: its `features`, else every one.
 std::vector<int> compared_features(const BlindTest& b) {
   std::vector<int> out;
   for (const std::string& name : b.model.features)
@@ -255,27 +256,26 @@ struct RowScale {
 
   double level(const TruthModel& t, const std::vector<FeatureValues>& with,
                std::string* row) const {
-    std::vector<double> d;
-    std::vector<std::pair<std::size_t, std::size_t>> at;
-    std::vector<std::vector<double>> j_rows;
+    std::vector<std::pair<std::size_t, std::size_t>> at;  // (load case, feature) of each row
     for (std::size_t c = 0; c < base.size(); ++c)
       for (const int f : features) {
         const auto k = static_cast<std::size_t>(f);
-        const double z = (with[c][k] - base[c][k]) / sd[c][k];
-        if (!std::isfinite(z) || !(sd[c][k] > 0)) continue;
-        std::vector<double> jr;
-        for (const auto& column : jac)
-          jr.push_back(column[c][k]);
-        if (!std::all_of(jr.begin(), jr.end(), [](double v) { return std::isfinite(v); })) continue;
-        d.push_back(z), at.emplace_back(c, k), j_rows.push_back(jr);
+        const bool finite = std::isfinite((with[c][k] - base[c][k]) / sd[c][k]) && sd[c][k] > 0 &&
+                            std::all_of(jac.begin(), jac.end(), [&](const auto& column) {
+                              return std::isfinite(column[c][k]);
+                            });
+        if (finite) at.emplace_back(c, k);
       }
-    if (d.empty()) return 0.0;
-    const auto n = static_cast<Eigen::Index>(d.size());
-    const Eigen::VectorXd dv = Eigen::Map<const Eigen::VectorXd>(d.data(), n);
+    if (at.empty()) return 0.0;
+    const auto n = static_cast<Eigen::Index>(at.size());
+    Eigen::VectorXd dv(n);
     Eigen::MatrixXd j(n, static_cast<Eigen::Index>(jac.size()));
-    for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto [c, k] = at[static_cast<std::size_t>(i)];
+      dv(i) = (with[c][k] - base[c][k]) / sd[c][k];
       for (Eigen::Index p = 0; p < j.cols(); ++p)
-        j(i, p) = j_rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
+        j(i, p) = jac[static_cast<std::size_t>(p)][c][k];
+    }
     const Eigen::VectorXd left = unabsorbed(dv, j);
     if (row != nullptr) {
       Eigen::Index most = 0;
@@ -438,8 +438,10 @@ std::vector<EffectScale> effect_scales(const BlindTest& b, const TruthModel& t,
 }  // namespace
 
 Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j) {
-  if (j.cols() == 0) return d;
-  return d - j * j.completeOrthogonalDecomposition().solve(d);
+  int rank = 0;
+  Eigen::MatrixXd q;
+  (void)pseudo_inverse(j, rank, &q);
+  return rank > 0 ? Eigen::VectorXd(d - q * (q.transpose() * d)) : d;
 }
 
 namespace {
