@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -115,6 +117,27 @@ study::Study point_study(const Diagnosis& d,
   return s;
 }
 
+namespace {
+
+/// The mean moisture content over the specimens of the dataset's load cases that `take`
+/// accepts (by diagnosis case index); NaN when one of them gives none, or none has specimens.
+double mean_moisture(const Diagnosis& d, const std::function<bool(int)>& take) {
+  double sum = 0.0;
+  int n = 0;
+  for (int k = 0; k < static_cast<int>(d.cases.size()); ++k) {
+    if (!take(k)) continue;
+    const DatasetCase* dc = d.dataset.find(d.cases[static_cast<std::size_t>(k)].data);
+    if (dc == nullptr) return std::numeric_limits<double>::quiet_NaN();
+    for (const SpecimenRecord& sp : dc->specimens) {
+      if (!sp.moisture) return std::numeric_limits<double>::quiet_NaN();
+      sum += *sp.moisture, ++n;
+    }
+  }
+  return n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
 ResolvedBase resolve_base(const Diagnosis& d, int c, const std::vector<std::string>& extra,
                           const material::Library& library) {
   const study::Study s = point_study(d, {{extra}});
@@ -126,6 +149,9 @@ ResolvedBase resolve_base(const Diagnosis& d, int c, const std::vector<std::stri
   rb.spec = specimen::read_spec(docs.specimen, library);
   rb.base.loading_point = lc.position;
   rb.base.bond_damping = lc.scene.settings.bond_damping;
+  rb.base.moisture = mean_moisture(d, [c](int k) { return k == c; });
+  rb.base.reference_moisture =
+      mean_moisture(d, [&d](int k) { return !d.cases[static_cast<std::size_t>(k)].held_out; });
   return rb;
 }
 

@@ -22,6 +22,10 @@ const std::vector<EffectInfo> kLibrary{
      0.0, 1.0},
     {"ellipticity", "an elliptic section, flattened along the load", 0.1, -0.45, 0.45},
     {"taper", "a taper along the stalk", 0.1, -0.45, 0.45},
+    {"anisotropy", "axial bonds stiffer and stronger than transverse ones (fibres along z)", 0.5,
+     -0.9, 9.0},
+    {"moisture", "bonds softer and weaker where the specimens were wetter (per percentage point)",
+     0.05, -0.5, 0.5},
     {"fixture_compliance", "compliance of the machine and fixture in series (µm/N)", 1.0, 0.0, 50.0,
      EffectKind::curve_transform},
 };
@@ -148,6 +152,31 @@ std::optional<std::vector<std::string>> effect_overrides(const EffectInfo& e, do
     const double cv = (m0 > 0 ? weibull_cv(m0) : 0.0) + s;
     out.push_back(fmt::format("specimen.bonds.scatter.strength_weibull_modulus={:.10g}",
                               weibull_modulus_for_cv(std::min(cv, 1.0))));
+    return out;
+  }
+  if (name == "anisotropy") {
+    if (s == 0) return out;
+    const auto& a = sp.anisotropy;
+    out.push_back(
+        fmt::format("specimen.bonds.anisotropy={{stiffness_ratio: {:.10g}, "
+                    "strength_ratio: {:.10g}}}",
+                    a.stiffness_ratio * (1 + s), a.strength_ratio * (1 + s)));
+    return out;
+  }
+  if (name == "moisture") {
+    const auto& m = sp.moisture;
+    const double reference = m.given ? m.reference : base.reference_moisture;
+    if (!std::isfinite(base.moisture) || !std::isfinite(reference)) {
+      why = std::isfinite(base.moisture)
+                ? "the calibration load cases' specimens give no moisture content"
+                : "this load case's specimens do not all give a moisture content";
+      return std::nullopt;
+    }
+    if (s == 0) return out;
+    out.push_back(fmt::format(
+        "specimen.moisture={{content: {:.10g}, reference: {:.10g}, stiffness_sensitivity: "
+        "{:.10g}, strength_sensitivity: {:.10g}}}",
+        base.moisture, reference, m.stiffness_sensitivity + s, m.strength_sensitivity + s));
     return out;
   }
   if (name == "ellipticity" || name == "taper") {

@@ -15,6 +15,11 @@
 //   ellipticity          circle D → ellipse D_y = D (1 − s) along the load, D_x = D/(1 − s)
 //                        (the same area)                                          (|s| < 0.5)
 //   taper                end_scale e₀ → e₀ (1 − s)                                 (|s| < 0.5)
+//   anisotropy           the axial-over-transverse ratios of Sn, St and of σc, τc × (1 + s)
+//                        (specimen bonds.anisotropy)                             (s > −1)
+//   moisture             the bonds follow the load case's measured moisture content: Sn, St,
+//                        σc, τc × exp(−(k₀ + s) · 100 (MC_c − MC_ref)), MC_c the case's
+//                        mean, MC_ref the calibration cases' (specimen moisture)  (|s| ≤ 0.5)
 //   fixture_compliance   δ → δ + c F with c = s µm/N: a machine and fixture in series with
 //                        the specimen, the same c in every test (a stiff test feels it
 //                        most); the curve ends at the load case's stop displacement (s ≥ 0)
@@ -22,6 +27,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +56,10 @@ struct BaseModel {
   const specimen::SpecimenSpec* spec = nullptr;
   double loading_point = 0.0;  ///< z of the loading point in the specimen (m)
   double bond_damping = 0.0;   ///< ζ₀
+  /// The load case's mean measured moisture content and the calibration cases' (wet basis);
+  /// NaN where a specimen of those cases has none.
+  double moisture = std::numeric_limits<double>::quiet_NaN();
+  double reference_moisture = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The overrides (as --set, with their "specimen." prefix) that put effect `e` at strength s on

@@ -214,6 +214,8 @@ void form_bonds(Specimen& s) {
   bs.resize(pairs.size());
   const double m = spec.scatter.strength_weibull_modulus;
   const double weibull_scale = m > 0 ? 1.0 / std::tgamma(1.0 + 1.0 / m) : 1.0;
+  const double moisture_stiffness = spec.moisture.stiffness_factor();
+  const double moisture_strength = spec.moisture.strength_factor();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const auto [a, b] = pairs[k];
     const int ma = std::min(ps.material[a], ps.material[b]);
@@ -224,12 +226,15 @@ void form_bonds(Specimen& s) {
     if (added) s.families.push_back(resolve_family(spec, ma, mb, node));
     const BondFamily& f = s.families[it->second];
 
-    double stiffness = 1.0, strength = 1.0;
+    const base::Vec3 along = ps.position[b] - ps.position[a];
+    const double w = AnisotropySpec::weight(along.z() / along.norm());
+    double stiffness = moisture_stiffness * std::pow(spec.anisotropy.stiffness_ratio, w);
+    double strength = moisture_strength * std::pow(spec.anisotropy.strength_ratio, w);
     if (spec.scatter.stiffness_range > 0)
-      stiffness +=
-          spec.scatter.stiffness_range * (2.0 * scatter_uniform(spec.scatter.seed, k, 1) - 1.0);
+      stiffness *= 1.0 + spec.scatter.stiffness_range *
+                             (2.0 * scatter_uniform(spec.scatter.seed, k, 1) - 1.0);
     if (m > 0)
-      strength =
+      strength *=
           weibull_scale * std::pow(-std::log1p(-scatter_uniform(spec.scatter.seed, k, 2)), 1.0 / m);
     bs.i[k] = a;
     bs.j[k] = b;

@@ -54,6 +54,12 @@ struct SpecimenSchemas {
                       "A node section: the stations whose z lies within length/2 of "
                       "position take this layer list instead of the internode one."};
   config::Schema scatter{"scatter", "Seeded random scatter of bond parameters; off by default."};
+  config::Schema anisotropy{"anisotropy",
+                            "Axial against transverse bonds (fibres along the stalk); "
+                            "isotropic by default."};
+  config::Schema moisture{"moisture",
+                          "The specimen's moisture content and how the bond values follow "
+                          "it; absent: the bond values as given."};
   config::Schema bonds{"bonds",
                        "Parallel bonds, formed once between every pair of particles "
                        "whose contact spheres overlap. These values are the defaults of "
@@ -123,11 +129,39 @@ struct SpecimenSchemas {
     scatter.integer("seed").at_least(0).at_most(9.0e15).fallback("1").doc(
         "Seed of the scatter; the same seed gives the same specimen, bit for bit.");
 
+    const auto ratio = [&](const char* key, const std::string& what) {
+      anisotropy.number(key, none).above(0).at_most(100).fallback("1").doc(
+          what +
+          " of a bond along the stalk axis over those of a bond across it. A bond whose "
+          "direction makes cosine c with z is scaled by ratio^((3c² − 1)/3): along z "
+          "ratio^(2/3), across z ratio^(−1/3). 1: isotropic.");
+    };
+    ratio("stiffness_ratio", "Sn and St");
+    ratio("strength_ratio", "σc and τc");
+
+    moisture.number("content", none)
+        .at_least(0)
+        .below(1)
+        .required()
+        .doc("Moisture content of the specimen, wet basis (water mass over fresh mass).");
+    moisture.number("reference", none)
+        .at_least(0)
+        .below(1)
+        .doc("Moisture content at which the bond values under `bonds` hold. Default: content.");
+    const auto sensitivity = [&](const char* key, const std::string& what) {
+      moisture.number(key, none).at_least(-1).at_most(1).fallback("0").doc(
+          "Fall of ln " + what + " per percentage point of moisture above the reference: " + what +
+          " × exp(−k · 100 (content − reference)).");
+    };
+    sensitivity("stiffness_sensitivity", "Sn, St");
+    sensitivity("strength_sensitivity", "σc, τc");
+
     declare_bond_values(bonds, "", true);
     bonds.list("families", family)
         .fallback("[]")
         .doc("Per-pair overrides. Pairs not listed take the values above.");
     bonds.map("scatter", scatter).doc("Random scatter of bond parameters.");
+    bonds.map("anisotropy", anisotropy).doc("Axial against transverse bond values.");
 
     root.text("name").required().doc("Specimen name, used in outputs.");
     root.text("description")
@@ -141,6 +175,7 @@ struct SpecimenSchemas {
     root.list("layers", layer).required().doc("Internode wall layers, outside in.");
     root.list("nodes", node).fallback("[]").doc("Node sections.");
     root.map("bonds", bonds).required().doc("Bond parameters.");
+    root.map("moisture", moisture).doc("Moisture content and its effect on the bonds.");
   }
 };
 

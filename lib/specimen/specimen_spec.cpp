@@ -244,6 +244,9 @@ void read_bonds(const config::Reader& b, SpecimenSpec& spec, MaterialTable& mate
   spec.scatter.stiffness_range = sc.number("stiffness_range");
   spec.scatter.strength_weibull_modulus = sc.number("strength_weibull_modulus");
   spec.scatter.seed = static_cast<std::uint64_t>(sc.integer("seed"));
+  const auto an = b.map("anisotropy");
+  spec.anisotropy.stiffness_ratio = an.number("stiffness_ratio");
+  spec.anisotropy.strength_ratio = an.number("strength_ratio");
   const double m = spec.scatter.strength_weibull_modulus;
   if (m > 0 && m < 0.5)
     sc.fail("strength_weibull_modulus",
@@ -368,6 +371,15 @@ SpecimenSpec read_spec(const config::Document& doc, const material::Library& lib
     if (n.diaphragm) in_layers[*n.diaphragm] = true;
   }
   read_bonds(root.map("bonds"), spec, materials, in_layers);
+  if (root.has("moisture")) {
+    const auto mo = root.map("moisture");
+    MoistureSpec& m = spec.moisture;
+    m.given = true;
+    m.content = mo.number("content");
+    m.reference = mo.maybe_number("reference").value_or(m.content);
+    m.stiffness_sensitivity = mo.number("stiffness_sensitivity");
+    m.strength_sensitivity = mo.number("strength_sensitivity");
+  }
   check_size(root, spec);
   return spec;
 }

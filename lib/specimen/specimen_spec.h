@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -77,6 +78,33 @@ struct ScatterSpec {
   std::uint64_t seed = 1;
 };
 
+/// Axial against transverse bonds (fibres along the stalk, docs/theory.md §7): a bond whose
+/// direction makes cosine c with z has Sn, St × stiffness_ratio^w(c) and σc, τc ×
+/// strength_ratio^w(c), w(c) = (3c² − 1)/3 (the second Legendre polynomial, × 2/3): a bond
+/// along z takes ratio^(2/3), one across z ratio^(−1/3), so the two differ by the ratio and the
+/// log-mean over isotropic directions is unchanged.
+struct AnisotropySpec {
+  double stiffness_ratio = 1.0;
+  double strength_ratio = 1.0;
+
+  static double weight(double axial_cosine) { return axial_cosine * axial_cosine - 1.0 / 3.0; }
+};
+
+/// Moisture content and its law (docs/theory.md §7): the bond values hold at `reference`;
+/// at `content` (wet basis) Sn, St × exp(−k_E Δ) and σc, τc × exp(−k_σ Δ), with Δ = 100
+/// (content − reference) in percentage points (the log-linear law of wood, Wood Handbook
+/// eq. 5-5).
+struct MoistureSpec {
+  bool given = false;
+  double content = 0.0, reference = 0.0;
+  double stiffness_sensitivity = 0.0;  ///< k_E, per percentage point
+  double strength_sensitivity = 0.0;   ///< k_σ, per percentage point
+
+  double points() const { return 100.0 * (content - reference); }
+  double stiffness_factor() const { return std::exp(-stiffness_sensitivity * points()); }
+  double strength_factor() const { return std::exp(-strength_sensitivity * points()); }
+};
+
 struct SpecimenSpec {
   std::string name;
   std::string description;
@@ -90,6 +118,8 @@ struct SpecimenSpec {
   BondValues bonds;               ///< defaults for every family
   std::vector<FamilySpec> families;
   ScatterSpec scatter;
+  AnisotropySpec anisotropy;
+  MoistureSpec moisture;
   std::vector<material::Material> materials;
   /// Legal but probably unintended input (one line each, file:line:column first).
   std::vector<std::string> warnings;

@@ -136,6 +136,67 @@ TEST_CASE("scatter is reproducible from the seed and has the stated distribution
   STALK_CHECK_REL(sd_w, cv, 0.08);
 }
 
+TEST_CASE("anisotropy scales each bond by its direction to the axis", "[bonds]") {
+  // Ratio ρ: a bond with axial cosine c takes ρ^(c² − 1/3); along z ρ^(2/3), across ρ^(−1/3).
+  const auto iso = test::build_document(test::specimen_document("tomato_shear_80mm.yaml"));
+  const auto a = test::build_document(test::specimen_document(
+      "tomato_shear_80mm.yaml",
+      {"bonds.anisotropy.stiffness_ratio=4", "bonds.anisotropy.strength_ratio=0.5"}));
+  REQUIRE(a.bonds.size() == iso.bonds.size());
+  int along = 0, across = 0;
+  for (std::size_t k = 0; k < a.bonds.size(); ++k) {
+    const base::Vec3 d = a.particles.position[a.bonds.j[k]] - a.particles.position[a.bonds.i[k]];
+    const double c = d.z() / d.norm();
+    const double w = c * c - 1.0 / 3.0;
+    STALK_CHECK_REL(a.bonds.normal_stiffness[k], iso.bonds.normal_stiffness[k] * std::pow(4.0, w),
+                    1e-12);
+    STALK_CHECK_REL(a.bonds.shear_stiffness[k], iso.bonds.shear_stiffness[k] * std::pow(4.0, w),
+                    1e-12);
+    STALK_CHECK_REL(a.bonds.critical_normal_stress[k],
+                    iso.bonds.critical_normal_stress[k] * std::pow(0.5, w), 1e-12);
+    STALK_CHECK_REL(a.bonds.critical_shear_stress[k],
+                    iso.bonds.critical_shear_stress[k] * std::pow(0.5, w), 1e-12);
+    if (std::abs(c) > 1 - 1e-9) {  // along z: 4^(2/3)
+      ++along;
+      STALK_CHECK_REL(a.bonds.normal_stiffness[k] / iso.bonds.normal_stiffness[k], std::cbrt(16.0),
+                      1e-12);
+    }
+    if (std::abs(c) < 1e-9) {  // in the section: 4^(−1/3)
+      ++across;
+      STALK_CHECK_REL(a.bonds.normal_stiffness[k] / iso.bonds.normal_stiffness[k],
+                      1 / std::cbrt(4.0), 1e-12);
+    }
+  }
+  CHECK(along > 100);  // the tube holds both kinds
+  CHECK(across > 100);
+}
+
+TEST_CASE("moisture scales every bond by the log-linear law", "[bonds]") {
+  // 3 percentage points wetter than the reference, k_E = 0.05, k_σ = 0.1: Sn, St × e^(−0.15),
+  // σc, τc × e^(−0.3), in families and nodes alike.
+  const auto dry = test::build_document(test::inline_document(kTwoLayer));
+  const auto wet =
+      test::build_document(test::inline_document(
+          std::string(kTwoLayer) + "moisture: {content: 0.86, reference: 0.83, "
+                                   "stiffness_sensitivity: 0.05, strength_sensitivity: 0.1}\n"));
+  REQUIRE(wet.bonds.size() == dry.bonds.size());
+  for (std::size_t k = 0; k < wet.bonds.size(); ++k) {
+    STALK_CHECK_REL(wet.bonds.normal_stiffness[k], dry.bonds.normal_stiffness[k] * std::exp(-0.15),
+                    1e-9);
+    STALK_CHECK_REL(wet.bonds.shear_stiffness[k], dry.bonds.shear_stiffness[k] * std::exp(-0.15),
+                    1e-9);
+    STALK_CHECK_REL(wet.bonds.critical_normal_stress[k],
+                    dry.bonds.critical_normal_stress[k] * std::exp(-0.3), 1e-9);
+    STALK_CHECK_REL(wet.bonds.critical_shear_stress[k],
+                    dry.bonds.critical_shear_stress[k] * std::exp(-0.3), 1e-9);
+  }
+  // At its reference (the default) the specimen keeps its values bit for bit.
+  const auto same = test::build_document(test::inline_document(
+      std::string(kTwoLayer) + "moisture: {content: 0.86, stiffness_sensitivity: 0.05}\n"));
+  CHECK(same.bonds.normal_stiffness == dry.bonds.normal_stiffness);
+  CHECK(same.bonds.critical_shear_stress == dry.bonds.critical_shear_stress);
+}
+
 TEST_CASE("node overrides beat family values, which nodes inherit", "[bonds]") {
   // The node holds bast, core and node rings, so the bast-core interface forms inside it too.
   const auto s = test::build_document(test::inline_document(R"(

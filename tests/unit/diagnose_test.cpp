@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "diagnose/attribution.h"
@@ -119,7 +120,8 @@ TEST_CASE("every effect at strength zero is the base model", "[diagnose]") {
   node.position = 0.02, node.length = 0.006;
   sp.nodes = {node};
   sp.outline.diameter_x = sp.outline.diameter_y = 0.01;
-  const BaseModel base{&sp, 0.04, 0.0};
+  BaseModel base{&sp, 0.04, 0.0};
+  base.moisture = 0.86, base.reference_moisture = 0.83;
   for (const EffectInfo& e : effect_library()) {
     INFO(e.name);
     std::string why;
@@ -141,6 +143,25 @@ TEST_CASE("every effect at strength zero is the base model", "[diagnose]") {
   sp.nodes.clear();
   CHECK_FALSE(effect_overrides(*find_effect("node_at_load"), 1.0, base, why));
   CHECK(why == "the specimen has no node");
+  const auto fibres = effect_overrides(*find_effect("anisotropy"), 0.5, base, why);
+  CHECK(fibres->front() == "specimen.bonds.anisotropy={stiffness_ratio: 1.5, strength_ratio: 1.5}");
+  // Moisture: the case's mean content against the calibration cases', sensitivity k₀ + s.
+  const auto wet = effect_overrides(*find_effect("moisture"), 0.05, base, why);
+  CHECK(wet->front() ==
+        "specimen.moisture={content: 0.86, reference: 0.83, "
+        "stiffness_sensitivity: 0.05, strength_sensitivity: 0.05}");
+  sp.moisture.given = true, sp.moisture.reference = 0.8, sp.moisture.strength_sensitivity = 0.01;
+  const auto own = effect_overrides(*find_effect("moisture"), 0.05, base, why);
+  CHECK(own->front() ==
+        "specimen.moisture={content: 0.86, reference: 0.8, "
+        "stiffness_sensitivity: 0.05, strength_sensitivity: 0.06}");
+  sp.moisture = {};
+  base.moisture = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(effect_overrides(*find_effect("moisture"), 0.0, base, why));
+  CHECK(why == "this load case's specimens do not all give a moisture content");
+  base.moisture = 0.86, base.reference_moisture = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(effect_overrides(*find_effect("moisture"), 0.05, base, why));
+  CHECK(why == "the calibration load cases' specimens give no moisture content");
 }
 
 TEST_CASE("the Weibull modulus of a coefficient of variation", "[diagnose]") {

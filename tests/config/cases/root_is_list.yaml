@@ -1,5 +1,5 @@
 # Defect: the keys are written as list items ('- name: t'), so the file is a list, not a map.
-# expect: error: expected a map with keys bonds, description, layers, length, name, nodes, outline, particle, found a list
+# expect: error: expected a map with keys bonds, description, layers, length, moisture, name, nodes, outline, particle, found a list
 # where: :4:1
 - name: t
 - length: 20 mm

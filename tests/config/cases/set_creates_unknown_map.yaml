@@ -1,5 +1,5 @@
 # Defect: --set creates a key the schema does not know, below a map that is not in the file.
-# expect: 'colour': unknown key (valid keys here: bonds, description, layers, length, name, nodes, outline, particle)
+# expect: 'colour': unknown key (valid keys here: bonds, description, layers, length, moisture, name, nodes, outline, particle)
 # where: command line (--set colour.shade=1)
 # args: --set colour.shade=1
 name: t

@@ -1,5 +1,5 @@
 # Defect: a top-level key the format does not have ('colour'), nothing close to suggest.
-# expect: 'colour': unknown key (valid keys here: bonds, description, layers, length, name, nodes, outline, particle)
+# expect: 'colour': unknown key (valid keys here: bonds, description, layers, length, moisture, name, nodes, outline, particle)
 # where: :6:1
 name: t
 length: 20 mm
