@@ -50,6 +50,25 @@ BlindTest read_blind_test(const config::Document& doc, const material::Library& 
   b.truth.noise = t.number("noise");
   b.truth.toe = t.number("toe");
   b.truth.toe_force = t.number("toe_force");
+  const std::vector<config::Reader> wet = t.list("moisture");
+  if (!wet.empty()) {
+    b.truth.moisture.assign(b.model.cases.size(), -1.0);
+    b.truth.moisture_sd.assign(b.model.cases.size(), 0.0);
+    for (const config::Reader& m : wet) {
+      const std::string data = m.text("data");
+      const auto it = std::find_if(b.model.cases.begin(), b.model.cases.end(),
+                                   [&](const DiagnosisCase& c) { return c.data == data; });
+      if (it == b.model.cases.end())
+        m.fail("data", fmt::format("expected one of the diagnosis' load cases, found '{}'", data));
+      const auto c = static_cast<std::size_t>(it - b.model.cases.begin());
+      if (b.truth.moisture[c] >= 0) m.fail("data", "this load case's moisture is given twice");
+      b.truth.moisture[c] = m.number("content"), b.truth.moisture_sd[c] = m.number("sd");
+    }
+    for (std::size_t c = 0; c < b.model.cases.size(); ++c)
+      if (b.truth.moisture[c] < 0)
+        t.fail("moisture", fmt::format("expected every load case or none; '{}' has no content",
+                                       b.model.cases[c].data));
+  }
 
   {
     Diagnosis truth = b.model;

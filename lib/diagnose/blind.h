@@ -48,6 +48,8 @@ struct TruthSettings {
   double noise = 0.003;            ///< SD of the force noise on every row, fraction of F_peak
   double toe = 0.0;         ///< mean seating toe t̄ (m); each specimen's t ~ U(t̄/2, 3t̄/2)
   double toe_force = 0.05;  ///< F_t of the toe, fraction of F_peak
+  /// Per diagnosis load case, the mean and SD of the specimens' moisture content (empty: none).
+  std::vector<double> moisture, moisture_sd;
 };
 
 struct Targets {

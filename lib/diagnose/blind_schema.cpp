@@ -7,6 +7,8 @@ namespace {
 using base::dim::none;
 
 struct BlindSchemas {
+  config::Schema moisture{"blind-test moisture",
+                          "The moisture content the specimens of one load case were tested at."};
   config::Schema truth{"blind-test truth", "How the truth models differ from the diagnosis'."};
   config::Schema targets{"blind-test targets", "What the score must reach."};
   config::Schema blind{"blind test", "A blind-test file for `stalk blind-test`."};
@@ -55,6 +57,23 @@ struct BlindSchemas {
         .doc(
             "Mean seating toe t̄: each specimen's t ~ U(t̄/2, 3t̄/2) adds t (1 − e^(−F/F_t)) to "
             "the recorded displacement.");
+    moisture.text("data").required().doc("The diagnosis' dataset load case (its `data`).");
+    moisture.number("content", none)
+        .at_least(0)
+        .below(1)
+        .required()
+        .doc("Mean moisture content of its specimens, wet basis.");
+    moisture.number("sd", none)
+        .at_least(0)
+        .below(0.2)
+        .fallback("0")
+        .doc("SD of a specimen's content about the mean (each drawn from a normal).");
+    truth.list("moisture", moisture)
+        .fallback("[]")
+        .doc(
+            "Per load case, the moisture content its specimens were tested at, written into the "
+            "datasets' metadata; every load case or none. The truth's bonds follow it only "
+            "where the truth is the moisture effect (theory §7).");
     truth.number("toe_force", none)
         .above(0)
         .at_most(1)

@@ -58,6 +58,8 @@ struct TruthModel {
   std::vector<double> stop;      ///< per load case, the machine's stop displacement (m, 0: none)
   /// Per load case, the value and SI unit of each of kStiffnessKeys then kStrengthKeys.
   std::vector<std::vector<std::pair<double, std::string>>> bonds;
+  /// The mean moisture content over the calibration load cases' specimens (NaN: none given).
+  double reference_moisture = kNaN;
 };
 
 TruthModel truth_model(const BlindTest& b, const material::Library& library) {
@@ -83,6 +85,11 @@ TruthModel truth_model(const BlindTest& b, const material::Library& library) {
           t.bonds.back().emplace_back(0.0, "");
         }
   }
+  double wet = 0.0;
+  int n_wet = 0;
+  for (std::size_t c = 0; c < b.truth.moisture.size(); ++c)
+    if (!t.d.cases[c].held_out) wet += b.truth.moisture[c], ++n_wet;
+  if (n_wet > 0) t.reference_moisture = wet / n_wet;
   return t;
 }
 
@@ -91,6 +98,7 @@ TruthModel truth_model(const BlindTest& b, const material::Library& library) {
 struct Specimen {
   int c = 0;
   double diameter = 0.0, toe = 0.0, stiffness = 1.0, strength = 1.0;
+  double moisture = kNaN;  ///< wet basis (NaN: the truth gives none)
   std::uint64_t scatter_seed = 0, noise_seed = 0;
 };
 
@@ -104,6 +112,10 @@ Specimen specimen_of(const BlindTest& b, const TruthModel& t, std::uint64_t seed
   s.noise_seed = g();
   s.stiffness = std::max(0.2, 1.0 + b.truth.stiffness_cv * normal(g));
   s.strength = std::max(0.2, 1.0 + b.truth.strength_cv * normal(g));
+  if (!b.truth.moisture.empty()) {
+    const auto k = static_cast<std::size_t>(c);
+    s.moisture = std::clamp(b.truth.moisture[k] + b.truth.moisture_sd[k] * normal(g), 0.0, 0.99);
+  }
   return s;
 }
 
@@ -130,13 +142,19 @@ std::vector<std::string> specimen_overrides(const BlindTest& b, const TruthModel
 }
 
 /// The overrides of effect `e` at strength s on the truth model of load case c with `with`
-/// (empty for a curve transform, or where it does not apply).
-std::vector<std::string> truth_effect(const TruthModel& t, const material::Library& library,
-                                      const EffectInfo* e, double s, int c,
-                                      const std::vector<std::string>& with) {
+/// (empty for a curve transform, or where it does not apply). The bonds follow `moisture`, the
+/// specimen's own content, or else the load case's mean (the moisture effect).
+std::vector<std::string> truth_effect(const BlindTest& b, const TruthModel& t,
+                                      const material::Library& library, const EffectInfo* e,
+                                      double s, int c, const std::vector<std::string>& with,
+                                      double moisture = kNaN) {
   if (e == nullptr || e->kind == EffectKind::curve_transform || s == 0.0) return {};
   ResolvedBase rb = resolve_base(t.d, c, with, library);
   rb.base.spec = &rb.spec;
+  rb.base.moisture = kNaN, rb.base.reference_moisture = t.reference_moisture;
+  if (!b.truth.moisture.empty())
+    rb.base.moisture =
+        std::isfinite(moisture) ? moisture : b.truth.moisture[static_cast<std::size_t>(c)];
   std::string why;
   const auto o = effect_overrides(*e, s, rb.base, why);
   return o.value_or(std::vector<std::string>{});
@@ -152,7 +170,7 @@ bool builds(const BlindTest& b, const TruthModel& t, const material::Library& li
       std::vector<std::string> with{
           fmt::format("specimen.outline.diameter={:.6f} mm",
                       1e3 * scale * t.diameter[static_cast<std::size_t>(c)])};
-      const std::vector<std::string> o = truth_effect(t, library, e, s, c, with);
+      const std::vector<std::string> o = truth_effect(b, t, library, e, s, c, with);
       with.insert(with.end(), o.begin(), o.end());
       per_case.push_back(with);
     }
@@ -237,8 +255,10 @@ void write_dataset(const BlindTest& b, const TruthModel& t, const std::filesyste
       for (std::size_t r = 0; r < rd.size(); ++r)
         csv += fmt::format("{:.6f},{:.6f}\n", 1e3 * rd[r], rf[r]);
       write_text(folder / dc.data / fmt::format("S{}.csv", i + 1), csv);
-      meta += fmt::format("  - {{id: S{0}, curve: S{0}.csv, diameter: {1:.3f} mm}}\n", i + 1,
-                          1e3 * sp.diameter);
+      const std::string wet =
+          std::isfinite(sp.moisture) ? fmt::format(", moisture: {:.4f}", sp.moisture) : "";
+      meta += fmt::format("  - {{id: S{0}, curve: S{0}.csv, diameter: {1:.3f} mm{2}}}\n", i + 1,
+                          1e3 * sp.diameter, wet);
     }
     write_text(folder / dc.data / "metadata.yaml", meta);
   }
@@ -309,7 +329,7 @@ std::vector<EffectScale> effect_scales(const BlindTest& b, const TruthModel& t,
       }
       std::vector<std::vector<std::string>> per_case;
       for (int c = 0; c < n_cases; ++c)
-        per_case.push_back(truth_effect(t, library, truths[k], strengths[k], c, {}));
+        per_case.push_back(truth_effect(b, t, library, truths[k], strengths[k], c, {}));
       at.push_back(static_cast<int>(points.size()));
       points.push_back(per_case);
     }
@@ -543,8 +563,10 @@ SealedSet make_truth_datasets(const BlindTest& b, const material::Library& libra
     for (int i = 0; i < n_spec; ++i) {
       std::vector<std::vector<std::string>> per_case;
       for (int c = 0; c < n_cases; ++c) {
-        std::vector<std::string> o = specimen_overrides(b, t, specimen_of(b, t, l.seed, c, i));
-        const std::vector<std::string> e = truth_effect(t, library, truth_of(l), l.strength, c, o);
+        const Specimen sp = specimen_of(b, t, l.seed, c, i);
+        std::vector<std::string> o = specimen_overrides(b, t, sp);
+        const std::vector<std::string> e =
+            truth_effect(b, t, library, truth_of(l), l.strength, c, o, sp.moisture);
         o.insert(o.end(), e.begin(), e.end());
         per_case.push_back(o);
       }

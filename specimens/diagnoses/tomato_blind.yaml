@@ -19,6 +19,6 @@ load_cases:
 features: [initial_stiffness, peak_force, peak_displacement, work_to_peak]
 # Every effect of the library but taper, the blind tests' outside truth.
 effects: [bast_core_stiffness, bast_core_strength, weak_interface, node_at_load, bond_damping,
-          strength_scatter, ellipticity, fixture_compliance]
+          strength_scatter, ellipticity, anisotropy, moisture, fixture_compliance]
 confirm_effects: 1
 iterations: 1
