@@ -122,6 +122,11 @@ struct DatasetSchemas {
         .doc(
             "Gauss–Newton steps of each recalibration after the linear one from the signatures, "
             "each with the sensitivities run again at its point (0: the linear step alone).");
+    diagnosis.boolean("toe_compensation")
+        .fallback("true")
+        .doc(
+            "Measure displacements from where each curve's initial line meets zero force, its "
+            "toe replaced by that line (ASTM D638 appendix X1), in the data and the model alike.");
     diagnosis.text("signatures")
         .doc(
             "Folder of the signature runs, shared between diagnoses of one base model (default: "

@@ -209,6 +209,7 @@ Diagnosis read_diagnosis_model(const config::Document& doc, const material::Libr
   d.assumed_cv = r.number("assumed_cv");
   d.confirm_effects = static_cast<int>(r.integer("confirm_effects"));
   d.iterations = static_cast<int>(r.integer("iterations"));
+  d.feature_options.toe_compensation = r.boolean("toe_compensation");
   d.workers = static_cast<int>(r.integer("workers"));
   if (r.has("signatures")) d.signatures = d.folder / r.text("signatures");
   if (r.has("replicates")) {

@@ -34,10 +34,22 @@ FeatureValues curve_features(const std::vector<double>& d, const std::vector<dou
   v.fill(kNaN);
   const std::size_t n = d.size(), p = dv.peak_row;
   const double fp = dv.peak_force;
-  v[peak_force] = fp, v[peak_displacement] = dv.peak_displacement;
   v[load_drops] = dv.n_load_drops();
   const auto& line = dv.initial_stiffness;
   if (line.source != loadcase::FitSource::none) v[initial_stiffness] = line.slope;
+
+  // Toe compensation: the origin where the initial line meets zero force, the curve before
+  // the window's first row m replaced by the line's triangle.
+  double origin = 0.0, toe_work = 0.0;
+  std::size_t first = 0;
+  if (o.toe_compensation && line.source != loadcase::FitSource::none && line.slope > 0) {
+    std::size_t m = 0;
+    while (m < p && f[m] < o.window_low * fp)
+      ++m;
+    const double zero = -line.intercept / line.slope;
+    if (zero > d[0] && zero < d[m]) origin = zero, first = m, toe_work = 0.5 * f[m] * (d[m] - zero);
+  }
+  v[peak_force] = fp, v[peak_displacement] = d[p] - origin;
 
   v[onset_force] = fp;
   if (line.source != loadcase::FitSource::none)
@@ -54,12 +66,12 @@ FeatureValues curve_features(const std::vector<double>& d, const std::vector<dou
       q = j;
       break;
     }
-  double w = 0;
-  for (std::size_t j = 1; j <= q; ++j) {
+  double w = toe_work;
+  for (std::size_t j = first + 1; j <= q; ++j) {
     w += 0.5 * (f[j] + f[j - 1]) * (d[j] - d[j - 1]);
     if (j == p) v[work_to_peak] = w;
   }
-  if (p == 0) v[work_to_peak] = 0;
+  if (p == first) v[work_to_peak] = toe_work;
   v[work_to_failure] = w;
 
   if (q >= p + 2) {

@@ -1,15 +1,21 @@
 // Features of one force–displacement curve, measured or simulated, as the gap diagnosis
 // compares them (docs/theory.md §23). Rows k = 0 … n−1, δ_k increasing, F_k the force.
 //
-//   peak              p = loadcase::derive's peak row: F_peak = F_p, δ_peak = δ_p.
+//   peak              p = loadcase::derive's peak row: F_peak = F_p, δ_peak = δ_p − δ₀.
 //   initial stiffness k and intercept a: loadcase::derive's window fit (lo = 0.1, hi = 0.5 of
 //                     F_peak by default).
+//   toe               with toe compensation (ASTM D638 appendix X1, D695), the displacement
+//                     origin is δ₀ = −a/k where the initial line meets zero force, when that
+//                     lies after the first row and before the row m where F first reaches
+//                     lo·F_peak; the curve before m is replaced by the line's triangle
+//                     ½ F_m (δ_m − δ₀). Otherwise δ₀ = 0.
 //   onset             the first row j ≤ p with F_j ≥ hi·F_peak at which the curve leaves the
 //                     initial line by more than a tolerance: |F_j − (a + k δ_j)| > τ F_peak
 //                     (τ = 0.05); onset_force = F_j (F_peak when no row leaves it).
 //   failure row       q = the first row after p with F_q ≤ φ F_peak (φ = 0.3, the load cases'
 //                     drop_to), else the last row.
-//   work to peak      W(p);  work to failure W(q)   (trapezoidal ∫F dδ from the first row).
+//   work to peak      W(p);  work to failure W(q)   (trapezoidal ∫F dδ from the first row,
+//                     or from δ₀ with the toe's triangle).
 //   post-peak slope   least-squares slope of F on δ over rows p … q; absent (NaN) with fewer
 //                     than 3 rows there.
 //   residual force    F_{n−1}, absent when the peak is the last row (no post-peak part).
@@ -64,6 +70,7 @@ struct FeatureOptions {
   double onset_tolerance = 0.05;               ///< τ, fraction of F_peak
   double failure_fraction = 0.3;               ///< φ, fraction of F_peak
   double drop_fraction = 0.1;                  ///< f, fraction of the running peak
+  bool toe_compensation = true;                ///< the origin at the initial line's zero force
 };
 
 using FeatureValues = std::array<double, n_features>;

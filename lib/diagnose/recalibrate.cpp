@@ -11,6 +11,8 @@
 namespace stalk::diagnose {
 namespace {
 
+constexpr int kLastRetries = 2;
+
 /// The overrides of every load case at (x, s).
 std::vector<std::vector<std::string>> point_overrides(const Evaluator& ev, int effect,
                                                       const Eigen::VectorXd& x, double s) {
@@ -46,6 +48,7 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
   Eigen::VectorXd best_x = Eigen::VectorXd::Zero(n_p);
   double best_s = 0.0;
   std::vector<double> history;
+  int retries = 0;  // of the last iteration's point
   for (int it = 0; it <= d.iterations; ++it) {
     const bool last = it == d.iterations;
     // Point 0: the model at (x, s); then one point per active parameter and the effect's.
@@ -74,9 +77,13 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
       }
     }
     const study::Study st = point_study(d, points);
-    const std::filesystem::path dir = folder / fmt::format("iteration{}", it);
-    const auto records =
-        ev.run(st, dir, control, fmt::format("{} (iteration {})", start.label, it));
+    const std::string name = retries > 0 ? fmt::format("iteration{}_retry{}", it, retries)
+                                         : fmt::format("iteration{}", it);
+    const std::filesystem::path dir = folder / name;
+    const auto records = ev.run(
+        st, dir, control,
+        retries > 0 ? fmt::format("{} (iteration {}, step halved {}×)", start.label, it, retries)
+                    : fmt::format("{} (iteration {})", start.label, it));
     const double compliance = transform ? s : 0.0;
     ModelGap g;
     g.label = start.label, g.effect = start.effect, g.strength = s;
@@ -91,6 +98,13 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
     const bool whole = g.n == base.n && g.n_held_out == base.n_held_out;
     const bool improved = whole && g.chi2 < best.chi2;
     if (improved) best = g, best.best_iteration = it, best_x = x, best_s = s;
+    // The last step needs no sensitivities: a point that does not beat the best is halved
+    // back towards it, one run per load case each time, up to kLastRetries times.
+    if (last && !improved && retries < kLastRetries) {
+      ++retries, --it;
+      x = best_x + 0.5 * (x - best_x), s = best_s + 0.5 * (s - best_s);
+      continue;
+    }
     if (last) break;
     if (!improved) {  // back towards the best point, half way
       x = best_x + 0.5 * (x - best_x), s = best_s + 0.5 * (s - best_s);

@@ -7,8 +7,9 @@
 // there, the step is δ = A⁺ r (pseudo-inverse of rank by singular values above 1e-9 of the
 // largest), s kept in its range and every |ln p_j| ≤ ln 3. A point that does not beat the best
 // so far (or lost a row: a run without a value) is not stepped from: the next point lies half
-// way back to the best. The result is the best point run, or the base model itself
-// (best_iteration −1) when none beat it.
+// way back to the best; at the last iteration, which runs no sensitivities, that halfway point
+// is run at once, up to twice (iteration<k>_retry<r>). The result is the best point run, or the
+// base model itself (best_iteration −1) when none beat it.
 #pragma once
 
 #include <filesystem>

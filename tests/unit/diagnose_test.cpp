@@ -45,6 +45,31 @@ TEST_CASE("features of a linear rise, a linear fall and a plateau", "[diagnose]"
   CHECK(v[load_drops] == 1);
 }
 
+TEST_CASE("toe compensation measures from where the initial line meets zero force", "[diagnose]") {
+  // A seating toe F = 5 N (δ/0.2 mm)² to 0.2 mm, then 100 N/mm to 100 N at 1.15 mm. The line
+  // F = 100 δ − 15 meets zero force at δ₀ = 0.15 mm: from there the curve is the toe-free
+  // rise of 100 N/mm to 100 N at 1 mm (peak displacement 1 mm, work to peak 0.05 J).
+  std::vector<double> d, f;
+  sample([](double x) { return x <= 0.2 ? 5 * (x / 0.2) * (x / 0.2) : 5 + 100 * (x - 0.2); }, 1.15,
+         d, f);
+  const FeatureValues v = curve_features(d, f);
+  STALK_CHECK_REL(v[initial_stiffness], 1e5, 1e-9);
+  STALK_CHECK_REL(v[peak_displacement], 1e-3, 1e-9);
+  STALK_CHECK_REL(v[work_to_peak], 0.05, 1e-9);
+  STALK_CHECK_REL(v[work_to_failure], 0.05, 1e-9);
+  // Without it the toe counts: 1.15 mm, and ∫F of the toe (5 · 0.2/3 N·mm, trapezoidal) plus
+  // the rise from 5 N to 100 N over 0.95 mm.
+  FeatureOptions raw;
+  raw.toe_compensation = false;
+  const FeatureValues r = curve_features(d, f, raw);
+  STALK_CHECK_REL(r[peak_displacement], 1.15e-3, 1e-9);
+  STALK_CHECK_REL(r[work_to_peak], (5 * 0.2 / 3 + 52.5 * 0.95) * 1e-3, 1e-3);
+  // A curve whose line meets zero force before its first row keeps its origin.
+  std::vector<double> d2, f2;
+  sample([](double x) { return x <= 1 ? 100 * x : 100.0; }, 1, d2, f2);
+  STALK_CHECK_REL(curve_features(d2, f2)[peak_displacement], 1e-3, 1e-9);
+}
+
 TEST_CASE("the onset of non-linearity is where the curve leaves its initial line", "[diagnose]") {
   // Linear at 100 N/mm to 0.6 mm, then F = 60 + 100 u − 250 u² (u = δ − 0.6 mm): peak 70 N at
   // 0.8 mm; it leaves the line by 250 u² > 0.05 · 70 N first at u = 0.12 (row 0.72 mm).
