@@ -3,7 +3,7 @@
 # datasets. The tension specimens were tested wetter than the compression specimens, as when
 # the stalks dry on the bench between tests, and the metadata says so; the moisture truth's
 # bonds follow each specimen's own content. A benchmark (its figures are in
-# docs/validation.md), about half an hour on 2 cores.
+# docs/validation.md), about 40 minutes on 2 cores.
 name: tomato_blind_fibres
 description: "Blind test of anisotropy and moisture at 1, 2 and 4 SD, two nulls"
 diagnosis: ../diagnoses/tomato_blind.yaml

@@ -1,6 +1,6 @@
 # The false-positive benchmark of the diagnosis: twelve null datasets (no effect in the truth,
 # only the lab's scatter, seating toe and noise and the truth's other particle size). Every
-# verdict that names an effect is a false positive. About half an hour on 2 cores; its figures
+# verdict that names an effect is a false positive. About 40 minutes on 2 cores; its figures
 # are in docs/validation.md.
 name: tomato_blind_nulls
 description: "Twelve null datasets: the diagnosis' false-positive rate"
