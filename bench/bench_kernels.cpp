@@ -1,11 +1,13 @@
 // Micro-benchmarks of the laws on their own: one Hertz–Mindlin contact step and one parallel
-// bond update, on a row of prepared inputs (so the figures exclude gathers from the stores).
+// bond update, scalar and in lanes, on prepared inputs (so the figures exclude gathers from the
+// stores).
 #include <random>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "bond/parallel_bond.h"
+#include "bond/parallel_bond_lanes.h"
 #include "contact/hertz_mindlin.h"
 
 namespace {
@@ -61,5 +63,34 @@ void BM_ParallelBondUpdate(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
 }
 BENCHMARK(BM_ParallelBondUpdate);
+
+// The same bonds in lanes of kLanes, loaded once: the vectorized kernel alone.
+void BM_ParallelBondLanes(benchmark::State& state) {
+  const stalk::bond::BondParameters p{1.0611e-3, 1.0367e10, 7.5859e9, 24e6, 20e6, 0.0};
+  stalk::store::BondStore bonds;
+  bonds.resize(1);
+  bonds.radius[0] = p.radius, bonds.normal_stiffness[0] = p.normal_stiffness;
+  bonds.shear_stiffness[0] = p.shear_stiffness;
+  bonds.critical_normal_stress[0] = p.critical_normal_stress;
+  bonds.critical_shear_stress[0] = p.critical_shear_stress;
+  const stalk::bond::BondConstants constants(bonds);
+  constexpr int n = stalk::bond::kLanes;
+  const auto v = random_vectors(n, 1e-3, 2), w = random_vectors(n, 1.0, 3);
+  const auto offsets = random_vectors(n, 1e-5, 4);
+  stalk::bond::BondLanes lanes;
+  for (int l = 0; l < n; ++l) {
+    lanes.load_bodies(l, {Vec3::Zero(), Vec3::Zero(), w[l], 0.75e-3},
+                      {Vec3(1.5e-3, 0, 0) + offsets[l], v[l], -w[l], 0.75e-3});
+    lanes.load_state(l, {}, Vec3::UnitX());
+    lanes.load_constants(l, constants, 0);
+  }
+  for (auto _ : state) {
+    stalk::bond::update_lanes(lanes, n, 1e-6);
+    benchmark::DoNotOptimize(lanes.tensile);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+}
+BENCHMARK(BM_ParallelBondLanes);
 
 }  // namespace

@@ -28,4 +28,8 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(stalk_lib PUBLIC STALK_HAVE_MPI=1)
 endif()
 vtk_module_autoinit(TARGETS stalk_lib MODULES ${VTK_LIBRARIES})
+# The bond lanes' sqrt must vectorize (errno is never read by the library), and their SIMD and
+# baseline clones must round alike (no fused multiply–adds in one and not the other).
+set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/bond/parallel_bond_lanes.cpp"
+                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
 add_library(stalk::lib ALIAS stalk_lib)

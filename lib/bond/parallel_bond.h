@@ -165,6 +165,12 @@ inline BondState rotate_into_plane(const BondState& s, const BondKinematics& k);
 inline BondState advance(const BondParameters& p, const BondState& s, const BondKinematics& k);
 /// Step 3: loads on both bodies of a state (plus dashpots when ζ > 0).
 inline BondLoads bond_loads(const BondParameters& p, const BondState& s, const BondKinematics& k);
+/// The mode of step 4 from the two indices σ/σc and τ/τc.
+inline FailureMode failure_mode(double tensile_index, double shear_index) {
+  if (tensile_index >= 1.0 && tensile_index >= shear_index) return FailureMode::tensile;
+  if (shear_index >= 1.0) return FailureMode::shear;
+  return FailureMode::none;
+}
 /// Step 4: stresses, failure indices and mode of a state.
 inline BondFailure bond_failure(const BondParameters& p, const BondState& s);
 /// Steps 1–4.
@@ -184,6 +190,9 @@ inline Vec3 in_plane(const Vec3& v, const Vec3& n) {
   return v - v.dot(n) * n;
 }
 
+/// |θ|² below which Spin takes the series of its coefficients (θ = 1e-3).
+inline constexpr double kSpinSeriesLimit = 1e-6;
+
 /// The rotation by the vector θ (Rodrigues): v ↦ v + a θ×v + b θ×(θ×v), a = sin θ/θ,
 /// b = (1 − cos θ)/θ², by their series below θ = 1e-3 (truncation below 1e-19): no
 /// trigonometry in the usual case.
@@ -192,7 +201,7 @@ struct Spin {
   double a = 1.0, b = 0.5;
   explicit Spin(const Vec3& t) : theta(t) {
     const double t2 = t.squaredNorm();
-    if (t2 < 1e-6) {
+    if (t2 < kSpinSeriesLimit) {
       a = 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0);
       b = 0.5 - t2 / 24.0 * (1.0 - t2 / 30.0);
     } else {
@@ -304,10 +313,7 @@ inline BondFailure bond_failure(const BondParameters& p, const BondState& s) {
       (s.shear_force.norm() + 2.0 * std::abs(s.twisting_moment) * inv_radius) * inv_area;
   f.tensile_index = f.tensile_stress / p.critical_normal_stress;
   f.shear_index = f.shear_stress / p.critical_shear_stress;
-  if (f.tensile_index >= 1.0 && f.tensile_index >= f.shear_index)
-    f.mode = FailureMode::tensile;
-  else if (f.shear_index >= 1.0)
-    f.mode = FailureMode::shear;
+  f.mode = failure_mode(f.tensile_index, f.shear_index);
   return f;
 }
 

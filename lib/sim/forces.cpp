@@ -62,17 +62,78 @@ void Simulation::finish_interactions() {
 }
 
 void Simulation::bond_block(std::size_t blk, std::size_t begin, std::size_t end) {
-  const double zeta = settings_.bond_damping;
-  const double t_end = time_ + dt_;
-  const auto body = [&](std::uint32_t p) {
-    bond::BodyMotion m{particles_.position[p], motion_.velocity[p], motion_.angular_velocity[p],
-                       particles_.radius[p]};
-    if (zeta > 0) {  // masses serve only the dashpots
-      const bool driven = motion_.driver[p] >= 0;
-      m.mass = driven ? kInfinity : 1.0 / motion_.inverse_mass[p];
-      m.moment_of_inertia = driven ? kInfinity : 1.0 / motion_.inverse_inertia[p];
+  if (settings_.bond_damping > 0) return damped_bond_block(blk, begin, end);
+  // The intact bonds of the block, kLanes at a time, through the lanes; rare lanes (a bond's
+  // first update, a large spin) take the scalar kernel (parallel_bond_lanes.h). A bond that
+  // fails keeps the state it failed in, beside the indices that broke it.
+  const bond::BondColumns columns{bonds_.i.data(),
+                                  bonds_.j.data(),
+                                  particles_.position.data(),
+                                  motion_.velocity.data(),
+                                  motion_.angular_velocity.data(),
+                                  particles_.radius.data(),
+                                  &bond_constants_,
+                                  bond_state_.normal_force.data(),
+                                  bond_state_.shear_force.data(),
+                                  bond_state_.twisting_moment.data(),
+                                  bond_state_.bending_moment.data(),
+                                  bond_state_.previous_normal.data(),
+                                  bond_state_.force_i.data(),
+                                  bond_state_.torque_i.data(),
+                                  bond_state_.torque_j.data(),
+                                  bond_state_.tensile_index.data(),
+                                  bond_state_.shear_index.data()};
+  bond::BondLanes lanes;  // on the stack: the step loop does not allocate
+  std::uint32_t row[bond::kLanes];
+  double released = 0.0;
+  std::int64_t n_broken = 0;
+  std::size_t k = begin;
+  while (k < end) {
+    int n = 0;
+    for (; k < end && n < bond::kLanes; ++k)
+      if (bonds_.status[k] == store::BondStatus::intact) row[n++] = static_cast<std::uint32_t>(k);
+    if (n == 0) break;
+    bond::load_rows(lanes, n, row, columns);
+    bond::update_lanes(lanes, n, increment_dt_);
+    for (int l = 0; l < n; ++l)
+      if (bond::needs_reference(lanes, l))
+        bond::update_lane_reference(lanes, l, bond::parameters_of(bonds_, row[l]), increment_dt_);
+    bond::store_rows(lanes, n, row, columns);
+    for (int l = 0; l < n; ++l) {
+      const bond::FailureMode mode = bond::failure_mode(lanes.tensile[l], lanes.shearing[l]);
+      if (mode == bond::FailureMode::none) continue;
+      released += break_bond(row[l], lanes.out_state(l), mode);
+      ++n_broken;
     }
-    return m;
+  }
+  part_.bond_released[blk] = released;
+  part_.bond_damped[blk] = 0.0;
+  part_.n_broken[blk] = n_broken;
+}
+
+double Simulation::break_bond(std::size_t k, const bond::BondState& s, bond::FailureMode mode) {
+  bonds_.status[k] = store::BondStatus::broken;
+  bond_state_.break_time[k] = time_ + dt_;
+  bond_state_.break_mode[k] = static_cast<std::uint8_t>(mode);
+  bond_state_.force_i[k].setZero(), bond_state_.torque_i[k].setZero();
+  bond_state_.torque_j[k].setZero();
+  broke_[k] = 1;
+  return 0.5 * (s.normal_force * s.normal_force / bond_constants_.normal[k] +
+                s.shear_force.squaredNorm() / bond_constants_.shear[k] +
+                s.twisting_moment * s.twisting_moment / bond_constants_.twisting[k] +
+                s.bending_moment.squaredNorm() / bond_constants_.bending[k]);
+}
+
+void Simulation::damped_bond_block(std::size_t blk, std::size_t begin, std::size_t end) {
+  const double zeta = settings_.bond_damping;
+  const auto body = [&](std::uint32_t p) {
+    const bool driven = motion_.driver[p] >= 0;  // masses serve only the dashpots
+    return bond::BodyMotion{particles_.position[p],
+                            motion_.velocity[p],
+                            motion_.angular_velocity[p],
+                            particles_.radius[p],
+                            driven ? kInfinity : 1.0 / motion_.inverse_mass[p],
+                            driven ? kInfinity : 1.0 / motion_.inverse_inertia[p]};
   };
   double released = 0.0, damped = 0.0;
   std::int64_t n_broken = 0;
@@ -80,48 +141,34 @@ void Simulation::bond_block(std::size_t blk, std::size_t begin, std::size_t end)
     if (bonds_.status[k] != store::BondStatus::intact) continue;
     const bond::BodyMotion bi = body(bonds_.i[k]), bj = body(bonds_.j[k]);
     const bond::BondKinematics kin =
-        bond::bond_kinematics(bi, bj, bond_state_.previous_normal[k], increment_dt_, zeta > 0);
+        bond::bond_kinematics(bi, bj, bond_state_.previous_normal[k], increment_dt_);
     const bond::BondParameters par = bond::parameters_of(bonds_, k, zeta);
     const bond::BondState old{bond_state_.normal_force[k], bond_state_.shear_force[k],
                               bond_state_.twisting_moment[k], bond_state_.bending_moment[k]};
     const bond::BondUpdate up = bond::update_parallel_bond(par, old, kin);
     bond_state_.tensile_index[k] = up.failure.tensile_index;
     bond_state_.shear_index[k] = up.failure.shear_index;
-    if (up.failure.mode != bond::FailureMode::none) {
-      bonds_.status[k] = store::BondStatus::broken;
-      bond_state_.break_time[k] = t_end;
-      bond_state_.break_mode[k] = static_cast<std::uint8_t>(up.failure.mode);
-      const double kn = par.normal_stiffness * par.area(), ks = par.shear_stiffness * par.area();
-      released += 0.5 * (up.state.normal_force * up.state.normal_force / kn +
-                         up.state.shear_force.squaredNorm() / ks +
-                         up.state.twisting_moment * up.state.twisting_moment /
-                             (par.shear_stiffness * par.polar_moment()) +
-                         up.state.bending_moment.squaredNorm() /
-                             (par.normal_stiffness * par.bending_moment_of_area()));
-      bond_state_.force_i[k].setZero(), bond_state_.torque_i[k].setZero();
-      bond_state_.torque_j[k].setZero();
-      broke_[k] = 1;
-      ++n_broken;
-      continue;
-    }
     bond_state_.normal_force[k] = up.state.normal_force;
     bond_state_.shear_force[k] = up.state.shear_force;
     bond_state_.twisting_moment[k] = up.state.twisting_moment;
     bond_state_.bending_moment[k] = up.state.bending_moment;
     bond_state_.previous_normal[k] = kin.normal;
+    if (up.failure.mode != bond::FailureMode::none) {
+      released += break_bond(k, up.state, up.failure.mode);
+      ++n_broken;
+      continue;
+    }
     bond_state_.force_i[k] = up.loads.force_i;
     bond_state_.torque_i[k] = up.loads.torque_i;
     bond_state_.torque_j[k] = up.loads.torque_j;
-    if (zeta > 0) {
-      bond::BondParameters elastic = par;
-      elastic.damping_ratio = 0.0;
-      const bond::BondLoads e = bond::bond_loads(elastic, up.state, kin);
-      const double power = (up.loads.force_i - e.force_i).dot(bi.velocity) +
-                           (up.loads.torque_i - e.torque_i).dot(bi.angular_velocity) +
-                           (up.loads.force_j - e.force_j).dot(bj.velocity) +
-                           (up.loads.torque_j - e.torque_j).dot(bj.angular_velocity);
-      damped -= power * dt_;
-    }
+    bond::BondParameters elastic = par;
+    elastic.damping_ratio = 0.0;
+    const bond::BondLoads e = bond::bond_loads(elastic, up.state, kin);
+    const double power = (up.loads.force_i - e.force_i).dot(bi.velocity) +
+                         (up.loads.torque_i - e.torque_i).dot(bi.angular_velocity) +
+                         (up.loads.force_j - e.force_j).dot(bj.velocity) +
+                         (up.loads.torque_j - e.torque_j).dot(bj.angular_velocity);
+    damped -= power * dt_;
   }
   part_.bond_released[blk] = released;
   part_.bond_damped[blk] = damped;

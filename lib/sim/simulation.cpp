@@ -25,6 +25,7 @@ Simulation::Simulation(store::ParticleStore particles, store::BondStore bonds,
                        MaterialTable materials, Settings settings)
     : particles_(std::move(particles)),
       bonds_(std::move(bonds)),
+      bond_constants_(bonds_),
       materials_(std::move(materials)),
       settings_(std::move(settings)) {
   const std::size_t n = particles_.size();

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "bond/parallel_bond_lanes.h"
 #include "neighbor/verlet_list.h"
 #include "sim/energy.h"
 #include "sim/material_table.h"
@@ -129,6 +130,10 @@ class Simulation {
   double kick_block(std::size_t begin, std::size_t end);
   void drift_block(std::size_t block, std::size_t begin, std::size_t end);
   void bond_block(std::size_t block, std::size_t begin, std::size_t end);
+  void damped_bond_block(std::size_t block, std::size_t begin, std::size_t end);
+  /// Marks bond k broken in this step's state s (its loads dropped); returns the energy its
+  /// springs held, J.
+  double break_bond(std::size_t k, const bond::BondState& s, bond::FailureMode mode);
   void contact_block(std::size_t block, std::size_t begin, std::size_t end);
   void tool_contact_block(std::size_t block, std::size_t begin, std::size_t end);
   void gather_block(std::size_t begin, std::size_t end);
@@ -145,6 +150,7 @@ class Simulation {
 
   store::ParticleStore particles_;
   store::BondStore bonds_;
+  bond::BondConstants bond_constants_;  ///< the lanes' per-bond constants (bonds_ is fixed)
   MaterialTable materials_;
   Settings settings_;
   store::MotionStore motion_;

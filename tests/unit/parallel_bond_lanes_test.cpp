@@ -1,0 +1,269 @@
+// The bond lanes (lib/bond/parallel_bond_lanes.h) against the scalar parallel bond they must
+// reproduce bit for bit, in the vectorized lanes and in those that take the scalar kernel.
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "bond/parallel_bond_lanes.h"
+#include "store/bond_store.h"
+#include "support.h"
+
+using namespace stalk;
+using base::Vec3;
+using bond::BodyMotion;
+using bond::BondLanes;
+using bond::BondState;
+
+namespace {
+
+constexpr double kR = 0.75e-3;  // particle radius, m
+
+struct Case {
+  BodyMotion i, j;
+  BondState state;
+  Vec3 previous;  // n of the last update
+};
+
+// Bonds as a loaded tube holds them: centres about 2r apart, velocities of cm/s, spins up to
+// 50 rad/s, and in every fourth bond a common spin of 850 rad/s (θ = ω̄Δt = 8.5e-4 at
+// Δt = 1e-6 s, near the end of the series, where its terms matter to 1e-11), a normal that
+// turned by up to 1e-4 rad since the last step, loads of newtons and millinewton-metres in the
+// old contact plane.
+std::vector<Case> random_cases(std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto vec = [&](double s) { return Vec3(s * u(rng), s * u(rng), s * u(rng)); };
+  std::vector<Case> out(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    Case& c = out[k];
+    const Vec3 axis = vec(1.0).normalized();
+    c.i = {vec(1e-2), vec(1e-2), vec(50.0), kR * (1.0 + 0.1 * u(rng))};
+    c.j = {c.i.position + (2 * kR + 1e-5 * u(rng)) * axis, vec(1e-2), vec(50.0),
+           kR * (1.0 + 0.1 * u(rng))};
+    if (k % 4 == 0) {
+      const Vec3 spin = 850.0 * vec(1.0).normalized();
+      c.i.angular_velocity += spin, c.j.angular_velocity += spin;
+    }
+    c.previous = (axis + vec(1e-4)).normalized();
+    const auto in_plane = [&](const Vec3& v) { return v - v.dot(c.previous) * c.previous; };
+    c.state = {2.0 * u(rng), in_plane(vec(2.0)), 1e-3 * u(rng), in_plane(vec(1e-3))};
+  }
+  return out;
+}
+
+bond::BondParameters bond_of(std::size_t k) {
+  // The paper's bond with ±20 % scatter, so each lane carries its own constants.
+  const double s = 1.0 + 0.2 * std::sin(1.0 + static_cast<double>(k));
+  return {1.0611e-3 * s, 1.0367e10 / s, 7.5859e9 * s, 24e6 * s, 20e6 / s, 0.0};
+}
+
+store::BondStore store_of(std::size_t n) {
+  store::BondStore bonds;
+  bonds.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto p = bond_of(k);
+    bonds.radius[k] = p.radius, bonds.normal_stiffness[k] = p.normal_stiffness;
+    bonds.shear_stiffness[k] = p.shear_stiffness;
+    bonds.critical_normal_stress[k] = p.critical_normal_stress;
+    bonds.critical_shear_stress[k] = p.critical_shear_stress;
+  }
+  return bonds;
+}
+
+// |a − b| relative to the larger of |b| and the quantity's scale.
+double deviation(const Vec3& a, const Vec3& b, double scale) {
+  return (a - b).norm() / std::max(b.norm(), scale);
+}
+
+}  // namespace
+
+TEST_CASE("the bond lanes give the scalar parallel bond's bits", "[bond][lanes]") {
+  constexpr double dt = 1e-6;
+  const std::size_t n_bonds = 1000;
+  const auto cases = random_cases(n_bonds, 7);
+  const store::BondStore bonds = store_of(n_bonds);
+  const bond::BondConstants constants(bonds);
+  double worst_force = 0, worst_moment = 0, worst_load = 0, worst_index = 0;
+  std::size_t k = 0, n_reference = 0;
+  // Chunks of several fills, the full one included, so the vector remainder is covered too.
+  const int fills[] = {1, 3, bond::kLanes, 7, bond::kLanes - 1, 16, bond::kLanes};
+  for (int chunk = 0; k < n_bonds; ++chunk) {
+    BondLanes lanes;
+    const int n = static_cast<int>(std::min<std::size_t>(fills[chunk % 7], n_bonds - k));
+    for (int l = 0; l < n; ++l) {
+      const Case& c = cases[k + l];
+      lanes.load_bodies(l, c.i, c.j);
+      lanes.load_state(l, c.state, c.previous);
+      lanes.load_constants(l, constants, k + l);
+    }
+    bond::update_lanes(lanes, n, dt);
+    for (int l = 0; l < n; ++l, ++k) {
+      const Case& c = cases[k];
+      n_reference += bond::needs_reference(lanes, l);
+      const auto kin = bond::bond_kinematics(c.i, c.j, c.previous, dt, false);
+      const auto ref = bond::update_parallel_bond(bond_of(k), c.state, kin);
+      const BondState s = lanes.out_state(l);
+      const bond::BondLoads loads = lanes.out_loads(l);
+      CHECK(lanes.out_normal(l) == kin.normal);
+      worst_force = std::max({worst_force, std::abs(s.normal_force - ref.state.normal_force) / 2.0,
+                              deviation(s.shear_force, ref.state.shear_force, 2.0)});
+      worst_moment =
+          std::max({worst_moment, std::abs(s.twisting_moment - ref.state.twisting_moment) / 1e-3,
+                    deviation(s.bending_moment, ref.state.bending_moment, 1e-3)});
+      worst_load = std::max({worst_load, deviation(loads.force_i, ref.loads.force_i, 2.0),
+                             deviation(loads.force_j, ref.loads.force_j, 2.0),
+                             deviation(loads.torque_i, ref.loads.torque_i, 1e-3),
+                             deviation(loads.torque_j, ref.loads.torque_j, 1e-3)});
+      worst_index = std::max({worst_index,
+                              std::abs(lanes.tensile[l] - ref.failure.tensile_index) /
+                                  std::max(std::abs(ref.failure.tensile_index), 1e-3),
+                              std::abs(lanes.shearing[l] - ref.failure.shear_index) /
+                                  std::max(ref.failure.shear_index, 1e-3)});
+    }
+  }
+  INFO("worst relative deviation: forces " << worst_force << ", moments " << worst_moment
+                                           << ", loads " << worst_load << ", indices "
+                                           << worst_index);
+  CHECK(n_reference == 0);  // no lane of these needs the scalar kernel
+  CHECK(worst_force == 0.0);
+  CHECK(worst_moment == 0.0);
+  CHECK(worst_load == 0.0);
+  CHECK(worst_index == 0.0);
+}
+
+TEST_CASE("a bond's first update and a large spin take the scalar kernel, bit for bit",
+          "[bond][lanes]") {
+  constexpr double dt = 1e-6;
+  auto cases = random_cases(3, 11);
+  cases[0].previous = Vec3::Zero(), cases[0].state = {};      // formed: the first update
+  cases[1].i.angular_velocity = Vec3(1500.0, -800.0, 600.0);  // θ = 1.8e-3 rad in one step
+  cases[1].j.angular_velocity = Vec3(1500.0, -800.0, 700.0);
+  // cases[2]: an ordinary bond, in the vectorized lanes
+  const store::BondStore bonds = store_of(3);
+  const bond::BondConstants constants(bonds);
+  BondLanes lanes;
+  for (int l = 0; l < 3; ++l) {
+    lanes.load_bodies(l, cases[l].i, cases[l].j);
+    lanes.load_state(l, cases[l].state, cases[l].previous);
+    lanes.load_constants(l, constants, l);
+  }
+  bond::update_lanes(lanes, 3, dt);
+  CHECK(bond::needs_reference(lanes, 0));
+  CHECK(bond::needs_reference(lanes, 1));
+  CHECK_FALSE(bond::needs_reference(lanes, 2));
+  for (int l = 0; l < 2; ++l) {
+    bond::update_lane_reference(lanes, l, bond_of(l), dt);
+    const auto kin = bond::bond_kinematics(cases[l].i, cases[l].j, cases[l].previous, dt, false);
+    const auto ref = bond::update_parallel_bond(bond_of(l), cases[l].state, kin);
+    const BondState s = lanes.out_state(l);
+    const bond::BondLoads loads = lanes.out_loads(l);
+    CHECK(lanes.out_normal(l) == kin.normal);
+    CHECK(s.normal_force == ref.state.normal_force);
+    CHECK(s.shear_force == ref.state.shear_force);
+    CHECK(s.twisting_moment == ref.state.twisting_moment);
+    CHECK(s.bending_moment == ref.state.bending_moment);
+    CHECK(loads.force_i == ref.loads.force_i);
+    CHECK(loads.torque_i == ref.loads.torque_i);
+    CHECK(loads.torque_j == ref.loads.torque_j);
+    CHECK(lanes.tensile[l] == ref.failure.tensile_index);
+    CHECK(lanes.shearing[l] == ref.failure.shear_index);
+  }
+}
+
+TEST_CASE("the lanes' constants are formed as the scalar kernel forms them", "[bond][lanes]") {
+  const store::BondStore bonds = store_of(1);
+  const bond::BondConstants c(bonds);
+  const auto p = bond_of(0);
+  CHECK(c.normal[0] == p.normal_stiffness * p.area());
+  CHECK(c.shear[0] == p.shear_stiffness * p.area());
+  CHECK(c.twisting[0] == p.shear_stiffness * p.polar_moment());
+  CHECK(c.bending[0] == p.normal_stiffness * p.bending_moment_of_area());
+  CHECK(c.inv_area[0] == 1.0 / p.area());
+  CHECK(c.inv_radius[0] == 1.0 / p.radius);
+  CHECK(c.critical_normal_stress[0] == p.critical_normal_stress);
+  CHECK(c.critical_shear_stress[0] == p.critical_shear_stress);
+}
+
+TEST_CASE("load_rows and store_rows carry a block's intact bonds through the lanes",
+          "[bond][lanes]") {
+  // A block as the step loop sees it: every third bond broken (the rows of a chunk are then not
+  // consecutive), then one chunk of consecutive rows. Each intact row must come out as the
+  // scalar kernel gives it for the same inputs, bit for bit, and no broken row may change.
+  constexpr double dt = 1e-6;
+  const std::size_t n_bonds = 3 * bond::kLanes + bond::kLanes;
+  const auto cases = random_cases(n_bonds, 5);
+  const store::BondStore bonds = store_of(n_bonds);
+  const bond::BondConstants constants(bonds);
+  // Two particles per bond: bond k joins particles 2k and 2k + 1.
+  std::vector<std::uint32_t> pi(n_bonds), pj(n_bonds);
+  std::vector<Vec3> x(2 * n_bonds), v(2 * n_bonds), w(2 * n_bonds);
+  std::vector<double> r(2 * n_bonds);
+  std::vector<double> fn(n_bonds), mt(n_bonds), tensile(n_bonds, -1.0), shear(n_bonds, -1.0);
+  std::vector<Vec3> fs(n_bonds), mb(n_bonds), previous(n_bonds);
+  const Vec3 untouched(-7.0, -7.0, -7.0);
+  std::vector<Vec3> force_i(n_bonds, untouched), torque_i(n_bonds, untouched),
+      torque_j(n_bonds, untouched);
+  for (std::size_t k = 0; k < n_bonds; ++k) {
+    const Case& c = cases[k];
+    pi[k] = static_cast<std::uint32_t>(2 * k), pj[k] = static_cast<std::uint32_t>(2 * k + 1);
+    x[pi[k]] = c.i.position, v[pi[k]] = c.i.velocity, w[pi[k]] = c.i.angular_velocity;
+    x[pj[k]] = c.j.position, v[pj[k]] = c.j.velocity, w[pj[k]] = c.j.angular_velocity;
+    r[pi[k]] = c.i.radius, r[pj[k]] = c.j.radius;
+    fn[k] = c.state.normal_force, fs[k] = c.state.shear_force, mt[k] = c.state.twisting_moment;
+    mb[k] = c.state.bending_moment, previous[k] = c.previous;
+  }
+  const bond::BondColumns columns{pi.data(),      pj.data(),       x.data(),        v.data(),
+                                  w.data(),       r.data(),        &constants,      fn.data(),
+                                  fs.data(),      mt.data(),       mb.data(),       previous.data(),
+                                  force_i.data(), torque_i.data(), torque_j.data(), tensile.data(),
+                                  shear.data()};
+  const auto is_intact = [](std::size_t k) { return k >= 3 * bond::kLanes || k % 3 != 0; };
+  std::size_t k = 0;
+  int n_chunks = 0, n_consecutive = 0;
+  while (k < n_bonds) {
+    std::uint32_t row[bond::kLanes];
+    int n = 0;
+    for (; k < n_bonds && n < bond::kLanes; ++k)
+      if (is_intact(k)) row[n++] = static_cast<std::uint32_t>(k);
+    BondLanes lanes;
+    bond::load_rows(lanes, n, row, columns);
+    bond::update_lanes(lanes, n, dt);
+    for (int l = 0; l < n; ++l)
+      if (bond::needs_reference(lanes, l))
+        bond::update_lane_reference(lanes, l, bond_of(row[l]), dt);
+    bond::store_rows(lanes, n, row, columns);
+    ++n_chunks, n_consecutive += row[n - 1] - row[0] == static_cast<std::uint32_t>(n - 1);
+  }
+  CHECK(n_chunks == 3);  // 64 intact of the first 96, then 32 in a run
+  CHECK(n_consecutive == 1);
+  double worst = 0;
+  for (std::size_t b = 0; b < n_bonds; ++b) {
+    const Case& c = cases[b];
+    if (!is_intact(b)) {
+      CHECK(fn[b] == c.state.normal_force);
+      CHECK(fs[b] == c.state.shear_force);
+      CHECK(previous[b] == c.previous);
+      CHECK(force_i[b] == untouched);
+      CHECK(tensile[b] == -1.0);
+      continue;
+    }
+    const auto kin = bond::bond_kinematics(c.i, c.j, c.previous, dt, false);
+    const auto ref = bond::update_parallel_bond(bond_of(b), c.state, kin);
+    worst = std::max(
+        {worst, std::abs(fn[b] - ref.state.normal_force) / 2.0,
+         deviation(fs[b], ref.state.shear_force, 2.0),
+         std::abs(mt[b] - ref.state.twisting_moment) / 1e-3,
+         deviation(mb[b], ref.state.bending_moment, 1e-3), deviation(previous[b], kin.normal, 1.0),
+         deviation(force_i[b], ref.loads.force_i, 2.0),
+         deviation(torque_i[b], ref.loads.torque_i, 1e-3),
+         deviation(torque_j[b], ref.loads.torque_j, 1e-3),
+         std::abs(tensile[b] - ref.failure.tensile_index) /
+             std::max(std::abs(ref.failure.tensile_index), 1e-3),
+         std::abs(shear[b] - ref.failure.shear_index) / std::max(ref.failure.shear_index, 1e-3)});
+  }
+  INFO("worst relative deviation of a row: " << worst);
+  CHECK(worst == 0.0);
+}
