@@ -40,6 +40,14 @@ struct BondConstants {
   std::vector<double> critical_shear_stress;   ///< Pa, τc
 
   explicit BondConstants(const store::BondStore& bonds);
+
+  /// J, the energy bond k's springs hold in state s: ½ (fn²/kn + |Fs|²/ks + Mt²/kt + |Mb|²/kb).
+  double strain_energy(std::size_t k, const BondState& s) const {
+    return 0.5 *
+           (s.normal_force * s.normal_force / normal[k] + s.shear_force.squaredNorm() / shear[k] +
+            s.twisting_moment * s.twisting_moment / twisting[k] +
+            s.bending_moment.squaredNorm() / bending[k]);
+  }
 };
 
 /// One chunk of bonds. Load lanes [0, n) (load_rows, or lane by lane with load_bodies,
@@ -63,27 +71,20 @@ struct BondLanes {
   double tensile[kLanes], shearing[kLanes];                             ///< σ/σc and τ/τc
   double spin2[kLanes];                                                 ///< |ω̄ Δt|²
 
-  // Inline: the step loop loads every lane of every chunk.
-  void load_body(int l, bool is_j, const Vec3& x, const Vec3& v, const Vec3& w, double r) {
-    double(&px)[3][kLanes] = is_j ? xj : xi;
-    double(&pv)[3][kLanes] = is_j ? vj : vi;
-    double(&pw)[3][kLanes] = is_j ? wj : wi;
-    for (int c = 0; c < 3; ++c)
-      px[c][l] = x[c], pv[c][l] = v[c], pw[c][l] = w[c];
-    (is_j ? rj : ri)[l] = r;
-  }
+  // Lane by lane (tests, benchmarks); the step loop loads whole chunks with load_rows.
   void load_bodies(int l, const BodyMotion& i, const BodyMotion& j) {
-    load_body(l, false, i.position, i.velocity, i.angular_velocity, i.radius);
-    load_body(l, true, j.position, j.velocity, j.angular_velocity, j.radius);
-  }
-  void load_state(int l, double normal_force, const Vec3& shear_force, double twisting_moment,
-                  const Vec3& bending_moment, const Vec3& previous) {
-    fn[l] = normal_force, mt[l] = twisting_moment;
-    for (int c = 0; c < 3; ++c)
-      fs[c][l] = shear_force[c], mb[c][l] = bending_moment[c], previous_normal[c][l] = previous[c];
+    for (int c = 0; c < 3; ++c) {
+      xi[c][l] = i.position[c], vi[c][l] = i.velocity[c], wi[c][l] = i.angular_velocity[c];
+      xj[c][l] = j.position[c], vj[c][l] = j.velocity[c], wj[c][l] = j.angular_velocity[c];
+    }
+    ri[l] = i.radius, rj[l] = j.radius;
   }
   void load_state(int l, const BondState& s, const Vec3& previous) {
-    load_state(l, s.normal_force, s.shear_force, s.twisting_moment, s.bending_moment, previous);
+    fn[l] = s.normal_force, mt[l] = s.twisting_moment;
+    for (int c = 0; c < 3; ++c) {
+      fs[c][l] = s.shear_force[c], mb[c][l] = s.bending_moment[c];
+      previous_normal[c][l] = previous[c];
+    }
   }
   void load_constants(int l, const BondConstants& c, std::size_t bond) {
     kn[l] = c.normal[bond], ks[l] = c.shear[bond], kt[l] = c.twisting[bond];

@@ -98,16 +98,19 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
     const bool whole = g.n == base.n && g.n_held_out == base.n_held_out;
     const bool improved = whole && g.chi2 < best.chi2;
     if (improved) best = g, best.best_iteration = it, best_x = x, best_s = s;
+    const auto halve_back = [&] {  // the next point half way back to the best
+      x = best_x + 0.5 * (x - best_x), s = best_s + 0.5 * (s - best_s);
+    };
     // The last step needs no sensitivities: a point that does not beat the best is halved
     // back towards it, one run per load case each time, up to kLastRetries times.
     if (last && !improved && retries < kLastRetries) {
       ++retries, --it;
-      x = best_x + 0.5 * (x - best_x), s = best_s + 0.5 * (s - best_s);
+      halve_back();
       continue;
     }
     if (last) break;
-    if (!improved) {  // back towards the best point, half way
-      x = best_x + 0.5 * (x - best_x), s = best_s + 0.5 * (s - best_s);
+    if (!improved) {
+      halve_back();
       continue;
     }
 

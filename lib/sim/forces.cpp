@@ -118,10 +118,7 @@ double Simulation::break_bond(std::size_t k, const bond::BondState& s, bond::Fai
   bond_state_.force_i[k].setZero(), bond_state_.torque_i[k].setZero();
   bond_state_.torque_j[k].setZero();
   broke_[k] = 1;
-  return 0.5 * (s.normal_force * s.normal_force / bond_constants_.normal[k] +
-                s.shear_force.squaredNorm() / bond_constants_.shear[k] +
-                s.twisting_moment * s.twisting_moment / bond_constants_.twisting[k] +
-                s.bending_moment.squaredNorm() / bond_constants_.bending[k]);
+  return bond_constants_.strain_energy(k, s);
 }
 
 void Simulation::damped_bond_block(std::size_t blk, std::size_t begin, std::size_t end) {

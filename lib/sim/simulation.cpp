@@ -322,14 +322,9 @@ Energy Simulation::energy() const {
   }
   for (std::size_t k = 0; k < bonds_.size(); ++k) {
     if (bonds_.status[k] != store::BondStatus::intact) continue;
-    const auto p = bond::parameters_of(bonds_, k);
-    const double kn = p.normal_stiffness * p.area(), ks = p.shear_stiffness * p.area();
-    const double kt = p.shear_stiffness * p.polar_moment();
-    const double kb = p.normal_stiffness * p.bending_moment_of_area();
-    e.bond_strain += 0.5 * (bond_state_.normal_force[k] * bond_state_.normal_force[k] / kn +
-                            bond_state_.shear_force[k].squaredNorm() / ks +
-                            bond_state_.twisting_moment[k] * bond_state_.twisting_moment[k] / kt +
-                            bond_state_.bending_moment[k].squaredNorm() / kb);
+    e.bond_strain += bond_constants_.strain_energy(
+        k, {bond_state_.normal_force[k], bond_state_.shear_force[k], bond_state_.twisting_moment[k],
+            bond_state_.bending_moment[k]});
   }
   for (std::size_t k = 0; k < contacts_.size(); ++k)
     e.contact_strain += contacts_.energy[k];
