@@ -12,13 +12,14 @@ Eigen::VectorXd Attribution::step_with(int e, double s) const {
   return j_pinv * (residual - signatures.col(e) * s);
 }
 
-Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& a, int& rank, Eigen::MatrixXd* basis) {
+Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& a, int& rank, Eigen::MatrixXd* basis,
+                               double floor) {
   rank = 0;
   if (a.size() == 0) return Eigen::MatrixXd::Zero(a.cols(), a.rows());
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd sv = svd.singularValues();
   const double tol = 1e-9 * (sv.size() > 0 ? sv(0) : 0.0);
-  while (rank < sv.size() && sv(rank) > tol)
+  while (rank < sv.size() && sv(rank) > tol && sv(rank) >= floor)
     ++rank;
   Eigen::VectorXd inv = Eigen::VectorXd::Zero(sv.size());
   for (int k = 0; k < rank; ++k)
@@ -32,12 +33,14 @@ Attribution attribute(const Eigen::VectorXd& r, const Eigen::MatrixXd& base,
                       double alpha) {
   Attribution a;
   a.n = static_cast<int>(r.size());
-  a.residual = r, a.signatures = sig;
+  a.residual = r, a.jacobian = base, a.signatures = sig;
   const int n_effects = static_cast<int>(sig.cols());
   // The column space of the base sensitivities and the pseudo-inverse, by SVD.
   Eigen::MatrixXd q(a.n, 0);
   if (base.cols() > 0) {
-    a.j_pinv = pseudo_inverse(base, a.rank, &q);
+    a.j_pinv = pseudo_inverse(base, a.rank, &q, 1.0 / kParameterHalfRange);
+    a.singular_values =
+        Eigen::JacobiSVD<Eigen::MatrixXd>(base).singularValues() * kParameterHalfRange;
     a.base_step = a.j_pinv * r;
   }
   const auto perp = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {

@@ -2,8 +2,10 @@
 // standardised residual r_i = (ȳ_i − y_i)/SE_i over the N quantities of the calibration load
 // cases:
 //   J  (N × P)  the base parameters' sensitivities, ∂y_i/∂ln p_j / SE_i (what recalibrating
-//               them could absorb);  Q an orthonormal basis of its column space (SVD, rank by
-//               singular values above 1e-9 of the largest).
+//               them could absorb);  Q an orthonormal basis of its column space (SVD, rank ρ
+//               by the singular values σ_k ≥ 1/ln 3: a direction whose whole permitted range,
+//               |δ ln p| ≤ ln 3, moves the rows by less than one SE is not determined by the
+//               data, and recalibration cannot absorb along it).
 //   S_e (N)     effect e's signature, ∂y_i/∂s / SE_i.
 //   r⊥ = r − Q Qᵀ r,  s⊥ = S_e − Q Qᵀ S_e        (what recalibration cannot absorb)
 //   χ²₀ = |r|² (base model), χ²_r = |r⊥|² (recalibrated), ν = N − rank J
@@ -25,6 +27,9 @@
 #include <Eigen/Dense>
 
 namespace stalk::diagnose {
+
+/// Half the permitted range of a recalibrated parameter's ln p: |δ ln p| ≤ ln 3.
+constexpr double kParameterHalfRange = 1.0986122886681098;
 
 struct EffectScore {
   int effect = 0;  ///< column of the signatures
@@ -48,8 +53,9 @@ struct Attribution {
 
   /// δ ln p with effect e at strength s.
   Eigen::VectorXd step_with(int e, double s) const;
-  Eigen::MatrixXd j_pinv, signatures;
+  Eigen::MatrixXd j_pinv, jacobian, signatures;
   Eigen::VectorXd residual;
+  Eigen::VectorXd singular_values;  ///< of J ln 3 (ρ of them ≥ 1)
 };
 
 struct EffectRange {
@@ -57,10 +63,10 @@ struct EffectRange {
   bool applies = true;
 };
 
-/// The pseudo-inverse of `a` by SVD, singular values above 1e-9 of the largest kept; their
-/// count in `rank` (and U's columns of them in `basis`, when given).
+/// The pseudo-inverse of `a` by SVD, singular values above 1e-9 of the largest and ≥ `floor`
+/// kept; their count in `rank` (and U's columns of them in `basis`, when given).
 Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& a, int& rank,
-                               Eigen::MatrixXd* basis = nullptr);
+                               Eigen::MatrixXd* basis = nullptr, double floor = 0.0);
 
 Attribution attribute(const Eigen::VectorXd& residual, const Eigen::MatrixXd& base,
                       const Eigen::MatrixXd& signatures, const std::vector<EffectRange>& ranges,

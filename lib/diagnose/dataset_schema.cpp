@@ -120,8 +120,10 @@ struct DatasetSchemas {
         .at_most(10)
         .fallback("2")
         .doc(
-            "Gauss–Newton steps of each recalibration after the linear one from the signatures, "
-            "each with the sensitivities run again at its point (0: the linear step alone).");
+            "Trust-region Gauss–Newton steps of each recalibration after the first one from the "
+            "signatures, each from the sensitivities run again at the best point (0: the first "
+            "step alone); a step that does not lower χ² is solved again in a smaller radius, up "
+            "to 3 times.");
     diagnosis.boolean("toe_compensation")
         .fallback("true")
         .doc(

@@ -188,6 +188,8 @@ bool is_usable(const study::RunRecord& rec) {
 void finish_gap(ModelGap& g, const ModelGap* base) {
   g.chi2 = chi_square(g.rows, false, g.n);
   g.chi2_held_out = chi_square(g.rows, true, g.n_held_out);
+  g.chi2_t = chi_square_t(g.rows, false);
+  g.chi2_t_held_out = chi_square_t(g.rows, true);
   g.aicc = aicc(g.chi2, g.parameters, g.n);
   g.bic = bic(g.chi2, g.parameters, g.n);
   // A closure compares χ² over the same rows only.

@@ -7,16 +7,39 @@
 
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
 
 namespace stalk::diagnose {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// P(t_ν > |z|), the normal tail for ν = ∞.
+double upper_tail(double z, double dof) {
+  if (std::isinf(dof))
+    return boost::math::cdf(boost::math::complement(boost::math::normal(), std::abs(z)));
+  return boost::math::cdf(boost::math::complement(boost::math::students_t(dof), std::abs(z)));
+}
+
+/// Welch–Satterthwaite: the degrees of freedom of a + b, each variance with its own.
+double welch_dof(double a, double dof_a, double b, double dof_b) {
+  const double den =
+      (std::isinf(dof_a) ? 0.0 : a * a / dof_a) + (std::isinf(dof_b) ? 0.0 : b * b / dof_b);
+  return den > 0 ? (a + b) * (a + b) / den : kInf;
+}
 
 }  // namespace
 
+double normal_score(double z, double dof) {
+  if (!std::isfinite(z)) return kNaN;
+  if (std::isinf(dof)) return std::abs(z);
+  const double tail = upper_tail(z, dof);
+  if (!(tail > 0)) return std::abs(z);
+  return boost::math::quantile(boost::math::complement(boost::math::normal(), tail));
+}
+
 void score_rows(std::vector<GapRow>& rows) {
-  const boost::math::normal normal;
   for (GapRow& r : rows) {
     r.relative_error = r.measured != 0 ? (r.simulated - r.measured) / std::abs(r.measured) : kNaN;
     const double var_m =
@@ -25,9 +48,11 @@ void score_rows(std::vector<GapRow>& rows) {
                              ? r.simulated_sd * r.simulated_sd / r.n_simulated
                              : 0.0;
     r.se = std::sqrt(var_m + var_s);
+    r.dof = welch_dof(var_m, r.sd_assumed || r.n <= 1 ? kInf : r.n - 1.0, var_s,
+                      r.n_simulated > 1 ? r.n_simulated - 1.0 : kInf);
     if (std::isfinite(r.se) && r.se > 0 && std::isfinite(r.simulated)) {
       r.z = (r.simulated - r.measured) / r.se;
-      r.p = 2 * boost::math::cdf(boost::math::complement(normal, std::abs(r.z)));
+      r.p = 2 * upper_tail(r.z, r.dof);
     } else {
       r.z = r.p = kNaN;
     }
@@ -65,6 +90,16 @@ double chi_square(const std::vector<GapRow>& rows, bool held_out, int& n) {
   n = 0;
   for (const GapRow& r : rows)
     if (r.held_out == held_out && std::isfinite(r.z)) sum += r.z * r.z, ++n;
+  return sum;
+}
+
+double chi_square_t(const std::vector<GapRow>& rows, bool held_out) {
+  double sum = 0;
+  for (const GapRow& r : rows)
+    if (r.held_out == held_out && std::isfinite(r.z)) {
+      const double q = normal_score(r.z, r.dof);
+      sum += q * q;
+    }
   return sum;
 }
 

@@ -5,7 +5,13 @@
 //   e   = (y − ȳ)/ȳ                          relative error of the simulated y
 //   SE  = √(s²/n + s_y²/n_y)                 s, n of the replicates; s_y, n_y of the model's
 //                                            replicates (0 for a deterministic model)
-//   z   = (y − ȳ)/SE,   p = 2 (1 − Φ(|z|))   (a normal reference: SE is taken as known)
+//   z   = (y − ȳ)/SE,   p = 2 P(t_ν > |z|)   (Student's t: s is estimated from n replicates)
+//   ν   = (a + b)²/(a²/(n − 1) + b²/(n_y − 1)), a = s²/n, b = s_y²/n_y (Welch–Satterthwaite;
+//         Welch 1947, Biometrika 34: 28–35); a term whose SD is known (assumed, or one
+//         replicate) adds no uncertainty of its own, and ν = ∞ when neither has one: p normal
+//   q   = Φ⁻¹(1 − p/2), the normal score of z: the |z| a normal row of the same p would have
+//         (= |z| for ν = ∞); χ²_t = Σ q² is the χ² the tests of §23.5 take, since with n = 4,
+//         E z² = ν/(ν − 2) = 3 and Σ z² against χ²_N would call a right model wrong
 //   Benjamini–Hochberg q over the m rows with a p: q_(i) = min_{j ≥ i} m p_(j)/j (FDR);
 //   Holm: p_(i) → max_{j ≤ i} min(1, (m − j + 1) p_(j)) (family-wise).
 // A row is flagged when its controlled value is below α. A quantity the source gives without
@@ -30,14 +36,15 @@ struct GapRow {
   bool sd_assumed = false;  ///< the SD is assumed_cv · |mean|
   double simulated = 0.0, simulated_sd = 0.0;
   int n_simulated = 1;
-  double se = 0.0;  ///< the SE above (NaN without an SD)
+  double se = 0.0;   ///< the SE above (NaN without an SD)
+  double dof = 0.0;  ///< ν above (∞: the SE is known)
   double relative_error = 0.0, z = 0.0, p = 0.0, controlled = 0.0;
   bool flagged = false;
 };
 
 enum class Control { benjamini_hochberg, holm };
 
-/// Fills se, relative_error, z, p of each row.
+/// Fills se, dof, relative_error, z, p of each row.
 void score_rows(std::vector<GapRow>& rows);
 
 /// Fills `controlled` (q or Holm's adjusted p) and `flagged` over the rows with a finite p.
@@ -45,6 +52,12 @@ void control_rows(std::vector<GapRow>& rows, Control control, double alpha);
 
 /// Σ z² over the rows (finite z), and their count.
 double chi_square(const std::vector<GapRow>& rows, bool held_out, int& n);
+
+/// Σ q² over the same rows: the normal scores of their z for their ν.
+double chi_square_t(const std::vector<GapRow>& rows, bool held_out);
+
+/// q = Φ⁻¹(1 − p/2) with p = 2 P(t_ν > |z|); |z| itself for ν = ∞ or where p underflows.
+double normal_score(double z, double dof);
 
 /// P(χ²_ν > x).
 double chi_square_tail(double x, double dof);

@@ -2,16 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "diagnose/attribution.h"
+#include "diagnose/trust_region.h"
 
 namespace stalk::diagnose {
 namespace {
 
-constexpr int kLastRetries = 2;
+constexpr int kShrinks = 3;           ///< radius cuts of one step before it gives up
+constexpr double kStartRadius = 2.0;  ///< Δ of the first step, scaled coordinates
+constexpr double kMaxRadius = 4.0;
+constexpr double kFloor = 1.0;  ///< least singular value kept (trust_region.h)
 
 /// The overrides of every load case at (x, s).
 std::vector<std::vector<std::string>> point_overrides(const Evaluator& ev, int effect,
@@ -28,6 +32,27 @@ std::vector<std::vector<std::string>> point_overrides(const Evaluator& ev, int e
   return out;
 }
 
+/// The rows a linear model is formed over: the calibration rows with a finite z.
+std::vector<int> fitted_rows(const std::vector<GapRow>& rows) {
+  std::vector<int> which;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (!rows[i].held_out && std::isfinite(rows[i].z)) which.push_back(static_cast<int>(i));
+  return which;
+}
+
+/// A point run: its study, records and folder (a curve transform's column is read from them).
+struct RunPoint {
+  study::Study study;
+  std::vector<study::RunRecord> records;
+  std::filesystem::path dir;
+};
+
+/// The linear model at a point: the standardised residual and sensitivities, scaled.
+struct Linearisation {
+  Eigen::VectorXd r;
+  Eigen::MatrixXd a;
+};
+
 }  // namespace
 
 ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const ModelGap& base,
@@ -37,8 +62,18 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
   const EffectInfo* info =
       start.effect >= 0 ? d.effects[static_cast<std::size_t>(start.effect)] : nullptr;
   const bool transform = info != nullptr && info->kind == EffectKind::curve_transform;
-  Eigen::VectorXd x = start.x;
-  double s = start.strength;
+
+  // The variables: the active parameters (column index j), then the strength (index n_p).
+  std::vector<int> columns;
+  std::vector<double> scale;
+  for (int j = 0; j < n_p; ++j)
+    if (start.active[static_cast<std::size_t>(j)])
+      columns.push_back(j), scale.push_back(kParameterHalfRange);
+  if (info != nullptr)
+    columns.push_back(n_p), scale.push_back(0.5 * (info->highest - info->lowest));
+  const auto n_v = static_cast<Eigen::Index>(columns.size());
+  const Eigen::Index effect_column = info != nullptr ? n_v - 1 : -1;
+
   // The base model stands until a point run beats it (best_iteration −1: none did).
   ModelGap best = base;
   best.label = start.label, best.effect = start.effect, best.strength = 0.0;
@@ -47,109 +82,162 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
   finish_gap(best, &base);
   Eigen::VectorXd best_x = Eigen::VectorXd::Zero(n_p);
   double best_s = 0.0;
-  std::vector<double> history;
-  int retries = 0;  // of the last iteration's point
-  for (int it = 0; it <= d.iterations; ++it) {
-    const bool last = it == d.iterations;
-    // Point 0: the model at (x, s); then one point per active parameter and the effect's.
-    std::vector<std::vector<std::vector<std::string>>> points{
-        point_overrides(ev, start.effect, x, s)};
-    std::vector<int> columns;  // parameter index, or n_p for the effect
-    std::vector<double> steps;
-    if (!last) {
-      for (int j = 0; j < n_p; ++j) {
-        if (!start.active[static_cast<std::size_t>(j)]) continue;
-        Eigen::VectorXd xj = x;
-        const double h = std::log1p(d.absorb[static_cast<std::size_t>(j)].step);
-        xj(j) += h;
-        points.push_back(point_overrides(ev, start.effect, xj, s));
-        columns.push_back(j), steps.push_back(h);
-      }
-      if (info != nullptr) {
-        // Up by s_e, or down as far as the range allows when s_e up leaves it.
-        const double up = std::min(info->reference, info->highest - s);
-        const double down = std::min(info->reference, s - info->lowest);
-        const double h = up >= 0.5 * info->reference || up >= down ? up : -down;
-        if (std::abs(h) > 1e-6 * info->reference) {
-          if (!transform) points.push_back(point_overrides(ev, start.effect, x, s + h));
-          columns.push_back(n_p), steps.push_back(h);
-        }
-      }
+  RunPoint best_point;
+
+  // The base model's linear model is §23.3's, from the signatures.
+  Linearisation lin;
+  lin.r = start.residual;
+  if (static_cast<std::size_t>(lin.r.size()) != fitted_rows(base.rows).size() ||
+      start.jacobian.rows() != lin.r.size())
+    throw std::logic_error("recalibrate: the linear model's rows are not the base model's");
+  lin.a = Eigen::MatrixXd::Zero(lin.r.size(), n_v);
+  for (Eigen::Index k = 0; k < n_v; ++k)
+    if (columns[static_cast<std::size_t>(k)] < n_p)
+      lin.a.col(k) = start.jacobian.col(columns[static_cast<std::size_t>(k)]) *
+                     scale[static_cast<std::size_t>(k)];
+    else if (start.signature.size() == lin.r.size() && start.signature.allFinite())
+      lin.a.col(k) = start.signature * scale[static_cast<std::size_t>(k)];
+  const bool no_estimate = info != nullptr && start.signature.size() != lin.r.size();
+
+  // The point x_best + scale·δ, every ln p within ±ln 3 and s within its range.
+  const auto point_of = [&](const Eigen::VectorXd& delta, Eigen::VectorXd& x, double& s) {
+    x = best_x, s = best_s;
+    for (Eigen::Index k = 0; k < n_v; ++k) {
+      const double v = delta(k) * scale[static_cast<std::size_t>(k)];
+      if (k == effect_column)
+        s += v;
+      else
+        x(columns[static_cast<std::size_t>(k)]) = std::clamp(
+            x(columns[static_cast<std::size_t>(k)]) + v, -kParameterHalfRange, kParameterHalfRange);
     }
-    const study::Study st = point_study(d, points);
-    const std::string name = retries > 0 ? fmt::format("iteration{}_retry{}", it, retries)
-                                         : fmt::format("iteration{}", it);
-    const std::filesystem::path dir = folder / name;
-    const auto records = ev.run(
-        st, dir, control,
-        retries > 0 ? fmt::format("{} (iteration {}, step halved {}×)", start.label, it, retries)
-                    : fmt::format("{} (iteration {})", start.label, it));
-    const double compliance = transform ? s : 0.0;
+  };
+
+  std::vector<double> history;
+  double radius = kStartRadius;
+  int step = 0, retry = 0;
+  for (;;) {
+    Eigen::VectorXd delta = trust_region_step(lin.a, lin.r, radius, kFloor).delta;
+    Eigen::VectorXd x;
+    double s = 0.0;
+    point_of(delta, x, s);
+    if (info != nullptr && (s < info->lowest || s > info->highest)) {
+      // The strength at its bound, and the parameters solved again with it fixed there.
+      const double bound = std::clamp(s, info->lowest, info->highest);
+      const double de = (bound - best_s) / scale.back();
+      const Eigen::VectorXd rest =
+          trust_region_step(lin.a.leftCols(n_v - 1), lin.r - lin.a.col(effect_column) * de, radius,
+                            kFloor)
+              .delta;
+      delta.head(n_v - 1) = rest;
+      delta(effect_column) = de;
+      point_of(delta, x, s);
+      s = bound;
+    }
+    if (step == 0 && no_estimate) s = start.strength;
+    // The step as run (after the parameters' clamps) and the χ² it was predicted to reach.
+    for (Eigen::Index k = 0; k < n_v; ++k)
+      delta(k) = (k == effect_column ? s - best_s
+                                     : x(columns[static_cast<std::size_t>(k)]) -
+                                           best_x(columns[static_cast<std::size_t>(k)])) /
+                 scale[static_cast<std::size_t>(k)];
+    if (delta.norm() == 0.0) break;  // nothing left to step
+    const double predicted = (lin.r - lin.a * delta).squaredNorm();
+
+    const std::vector<std::vector<std::string>> overrides = point_overrides(ev, start.effect, x, s);
+    RunPoint p;
+    p.study = point_study(d, {overrides});
+    const std::string name =
+        retry > 0 ? fmt::format("step{}_retry{}", step, retry) : fmt::format("step{}", step);
+    p.dir = folder / name;
+    p.records =
+        ev.run(p.study, p.dir, control,
+               retry > 0 ? fmt::format("{} (step {}, radius cut {}×)", start.label, step, retry)
+                         : fmt::format("{} (step {})", start.label, step));
     ModelGap g;
     g.label = start.label, g.effect = start.effect, g.strength = s;
     g.parameters = start.parameters;
-    g.overrides = points.front(), g.parameters_log = x;
-    g.rows = ev.rows(ev.values(st, records, dir, 0, compliance));
+    g.overrides = overrides;
+    g.parameters_log = x;
+    g.rows = ev.rows(ev.values(p.study, p.records, p.dir, 0, transform ? s : 0.0));
     for (int c = 0; c < ev.n_cases(); ++c)
-      g.runs.push_back(ev.run_folder(dir, 0, c));
+      g.runs.push_back(ev.run_folder(p.dir, 0, c));
     finish_gap(g, &base);
     history.push_back(g.chi2);
     // A point that lost rows (a run without a value) is no fit, however small its χ².
     const bool whole = g.n == base.n && g.n_held_out == base.n_held_out;
-    const bool improved = whole && g.chi2 < best.chi2;
-    if (improved) best = g, best.best_iteration = it, best_x = x, best_s = s;
-    const auto halve_back = [&] {  // the next point half way back to the best
-      x = best_x + 0.5 * (x - best_x), s = best_s + 0.5 * (s - best_s);
-    };
-    // The last step needs no sensitivities: a point that does not beat the best is halved
-    // back towards it, one run per load case each time, up to kLastRetries times.
-    if (last && !improved && retries < kLastRetries) {
-      ++retries, --it;
-      halve_back();
+    if (!(whole && g.chi2 < best.chi2)) {
+      if (retry == kShrinks) break;
+      ++retry, radius = 0.25 * delta.norm();
       continue;
     }
-    if (last) break;
-    if (!improved) {
-      halve_back();
-      continue;
-    }
+    const double drop = lin.r.squaredNorm() - predicted;
+    const double rho = drop > 0 ? (best.chi2 - g.chi2) / drop : 0.0;
+    if (rho > 0.75 && delta.norm() > 0.9 * radius)
+      radius = std::min(2.0 * radius, kMaxRadius);
+    else if (rho < 0.25)
+      radius = 0.5 * delta.norm();
+    best = g, best.best_iteration = step, best_x = x, best_s = s, best_point = p;
+    retry = 0;
+    if (step == d.iterations) break;
 
-    // The Gauss–Newton step at this point.
-    std::vector<int> which;
-    for (std::size_t i = 0; i < g.rows.size(); ++i)
-      if (!g.rows[i].held_out && std::isfinite(g.rows[i].z)) which.push_back(static_cast<int>(i));
+    // The sensitivities at the new best point.
+    const std::vector<int> which = fitted_rows(best.rows);
     if (which.empty()) break;
-    const std::vector<std::size_t> q = quantity_indices(g.rows, ev.n_cases());
-    Eigen::VectorXd r(static_cast<Eigen::Index>(which.size()));
-    for (std::size_t i = 0; i < which.size(); ++i) {
-      const GapRow& row = g.rows[static_cast<std::size_t>(which[i])];
-      r(static_cast<Eigen::Index>(i)) = (row.measured - row.simulated) / row.se;
+    std::vector<std::vector<std::vector<std::string>>> points;
+    std::vector<double> steps(static_cast<std::size_t>(n_v), 0.0);
+    for (Eigen::Index k = 0; k < n_v; ++k) {
+      const int j = columns[static_cast<std::size_t>(k)];
+      if (j < n_p) {
+        Eigen::VectorXd xj = best_x;
+        steps[static_cast<std::size_t>(k)] = std::log1p(d.absorb[static_cast<std::size_t>(j)].step);
+        xj(j) += steps[static_cast<std::size_t>(k)];
+        points.push_back(point_overrides(ev, start.effect, xj, best_s));
+        continue;
+      }
+      // Up by s_e, or down as far as the range allows when s_e up leaves it.
+      const double up = std::min(info->reference, info->highest - best_s);
+      const double down = std::min(info->reference, best_s - info->lowest);
+      const double h = up >= 0.5 * info->reference || up >= down ? up : -down;
+      if (std::abs(h) <= 1e-6 * info->reference) continue;
+      steps[static_cast<std::size_t>(k)] = h;
+      if (!transform) points.push_back(point_overrides(ev, start.effect, best_x, best_s + h));
     }
-    Eigen::MatrixXd a(r.size(), static_cast<Eigen::Index>(columns.size()));
-    int point = 1;
-    for (std::size_t k = 0; k < columns.size(); ++k) {
-      const bool effect_column = columns[k] == n_p;
-      // A curve transform is differenced on the same run, both sides read from curve.csv.
+    RunPoint sens;
+    if (!points.empty()) {
+      sens.study = point_study(d, points);
+      sens.dir = folder / fmt::format("step{}_sensitivities", step);
+      sens.records = ev.run(sens.study, sens.dir, control,
+                            fmt::format("{} (sensitivities at step {})", start.label, step));
+    }
+    const std::vector<std::size_t> q = quantity_indices(best.rows, ev.n_cases());
+    const double compliance = transform ? best_s : 0.0;
+    lin.r.resize(static_cast<Eigen::Index>(which.size()));
+    for (std::size_t i = 0; i < which.size(); ++i) {
+      const GapRow& row = best.rows[static_cast<std::size_t>(which[i])];
+      lin.r(static_cast<Eigen::Index>(i)) = (row.measured - row.simulated) / row.se;
+    }
+    lin.a = Eigen::MatrixXd::Zero(lin.r.size(), n_v);
+    int point = 0;
+    for (Eigen::Index k = 0; k < n_v; ++k) {
+      const double h = steps[static_cast<std::size_t>(k)];
+      if (h == 0.0) continue;
+      // A curve transform is differenced on the best point's run, both sides from curve.csv.
       Eigen::VectorXd col =
-          effect_column && transform
-              ? standardised_difference(g.rows, which, q,
-                                        ev.values(st, records, dir, 0, s + steps[k], true),
-                                        ev.values(st, records, dir, 0, s, true), steps[k])
-              : standardised_change(g.rows, which, q,
-                                    ev.values(st, records, dir, point++, compliance), steps[k]);
+          k == effect_column && transform
+              ? standardised_difference(best.rows, which, q,
+                                        ev.values(best_point.study, best_point.records,
+                                                  best_point.dir, 0, best_s + h, true),
+                                        ev.values(best_point.study, best_point.records,
+                                                  best_point.dir, 0, best_s, true),
+                                        h)
+              : standardised_change(
+                    best.rows, which, q,
+                    ev.values(sens.study, sens.records, sens.dir, point++, compliance), h);
       for (Eigen::Index i = 0; i < col.size(); ++i)
         if (!std::isfinite(col(i))) col(i) = 0.0;
-      a.col(static_cast<Eigen::Index>(k)) = col;
+      lin.a.col(k) = col * scale[static_cast<std::size_t>(k)];
     }
-    int rank = 0;
-    const Eigen::VectorXd delta = pseudo_inverse(a, rank) * r;
-    for (std::size_t k = 0; k < columns.size(); ++k) {
-      const double dk = delta(static_cast<Eigen::Index>(k));
-      if (columns[k] == n_p)
-        s = std::clamp(s + dk, info->lowest, info->highest);
-      else
-        x(columns[k]) = std::clamp(x(columns[k]) + dk, -std::log(3.0), std::log(3.0));
-    }
+    ++step;
   }
   best.chi2_history = history;
   return best;

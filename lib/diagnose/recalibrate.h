@@ -1,15 +1,23 @@
-// Recalibration of a model against the calibration load cases' rows (docs/theory.md §23.5):
-// Gauss–Newton on x = (ln p_j of the active absorbed parameters, s of the effect), from a start
-// (the signatures' linear step). Each iteration runs the model at x and, unless it is the last,
-// x with each active parameter at ln(1 + h_j) more and the effect at s_e more (less, as far as
-// its range allows, at the
-// top of its range); with r the standardised residual and A the standardised sensitivities
-// there, the step is δ = A⁺ r (pseudo-inverse of rank by singular values above 1e-9 of the
-// largest), s kept in its range and every |ln p_j| ≤ ln 3. A point that does not beat the best
-// so far (or lost a row: a run without a value) is not stepped from: the next point lies half
-// way back to the best; at the last iteration, which runs no sensitivities, that halfway point
-// is run at once, up to twice (iteration<k>_retry<r>). The result is the best point run, or the
-// base model itself (best_iteration −1) when none beat it.
+// Recalibration of a model against the calibration load cases' rows (docs/theory.md §23.5): a
+// trust-region Gauss–Newton (Levenberg–Marquardt) on the active absorbed parameters' ln p_j and
+// the effect's strength s, in scaled coordinates (trust_region.h: 1 is half the permitted range,
+// ln 3 of ln p, (s_max − s_min)/2 of s).
+//
+// The linear model at the base is §23.3's (the signatures: J, S_e, r). Each step solves
+// min |r − A δ| within |δ| ≤ Δ on the singular values ≥ 1 (trust_region_step), keeps every
+// |ln p_j| ≤ ln 3 and s in its range (s at a bound is fixed there and the parameters solved
+// again), and runs the model there in every load case (step<k>):
+//   - a point that beats the best so far (with every row: a run without a value is no fit)
+//     becomes the best; with ρ the χ² drop run over the drop predicted, Δ doubles (up to 4)
+//     when ρ > 0.75 and the step reached Δ, and falls to |δ|/2 when ρ < 0.25. Unless it was
+//     the last of the `iterations` + 1 steps, the sensitivities are run there (each active
+//     parameter at ln(1 + h_j) more, the effect at s_e more, or less as far as its range
+//     allows, at the top of its range; step<k>_sensitivities) and the next step solved;
+//   - a point that does not is not stepped from: Δ falls to |δ|/4 and the step is solved
+//     again from the best point's linear model (step<k>_retry<r>), up to 3 times.
+// With no estimate of the effect's strength (its signature did not apply), the first step
+// puts s at the effect's reference. The result is the best point run, or the base model
+// itself (best_iteration −1) when none beat it.
 #pragma once
 
 #include <filesystem>
@@ -24,11 +32,15 @@ namespace stalk::diagnose {
 
 struct RecalibrationStart {
   std::string label;
-  int effect = -1;    ///< index in Diagnosis::effects, −1: none
-  Eigen::VectorXd x;  ///< ln p of every absorbed parameter
+  int effect = -1;  ///< index in Diagnosis::effects, −1: none
+  /// The first step's s where `signature` is empty (no estimate: the effect's reference).
   double strength = 0.0;
   std::vector<bool> active;  ///< per absorbed parameter: moves
   int parameters = 0;        ///< k of AICc and BIC: the rank ρ of the base sensitivities (+ 1)
+  /// §23.3's linear model at the base, over its attribution rows: J (per ln p of every
+  /// absorbed parameter), r, and the effect's S_e (per unit s; empty: none or no estimate).
+  Eigen::MatrixXd jacobian;
+  Eigen::VectorXd residual, signature;
 };
 
 ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const ModelGap& base,

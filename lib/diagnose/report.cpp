@@ -47,6 +47,7 @@ nlohmann::json row_json(const GapRow& r) {
           {"simulated_sd", num(r.simulated_sd)},
           {"n_simulated", r.n_simulated},
           {"se", num(r.se)},
+          {"dof", num(r.dof)},
           {"relative_error", num(r.relative_error)},
           {"z", num(r.z)},
           {"p", num(r.p)},
@@ -66,6 +67,8 @@ nlohmann::json model_json(const ModelGap& g) {
           {"n", g.n},
           {"chi2_held_out", num(g.chi2_held_out)},
           {"n_held_out", g.n_held_out},
+          {"chi2_t", num(g.chi2_t)},
+          {"chi2_t_held_out", num(g.chi2_t_held_out)},
           {"aicc", num(g.aicc)},
           {"bic", num(g.bic)},
           {"closure", num(g.closure)},
@@ -170,6 +173,9 @@ nlohmann::json to_json(const Diagnosis& d, const DiagnosisResult& res) {
           {"which",
            {{"n", a.n},
             {"rank", a.rank},
+            {"singular_values",
+             std::vector<double>(a.singular_values.data(),
+                                 a.singular_values.data() + a.singular_values.size())},
             {"chi2_base", a.chi2_base},
             {"chi2_recalibrated", a.chi2_recalibrated},
             {"p_recalibrated", a.p_recalibrated},
@@ -294,10 +300,13 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
   md += "\n## 2. Which effect explains it\n\n";
   md += fmt::format(
       "Over the {} rows of the calibration load cases with a z: χ² = {:.2f} for the base "
-      "model; recalibrating the {} base parameters ({}; rank {}) could bring it to {:.2f} "
+      "model; recalibrating the {} base parameters ({}; rank {}, the singular values of J ln 3 "
+      "of at least 1 among {:.3g}) could bring it to {:.2f} "
       "(ν = {}, p = {:.3g}) in the linear model of the signatures, whose ranking below picks the "
       "effects §3 recalibrates with. Its verdict: {}.\n\n",
       a.n, a.chi2_base, res.absorb_labels.size(), fmt::join(res.absorb_labels, ", "), a.rank,
+      fmt::join(a.singular_values.data(), a.singular_values.data() + a.singular_values.size(),
+                ", "),
       a.chi2_recalibrated, a.n - a.rank, a.p_recalibrated, attribution_line(d, res));
   md +=
       "| rank | effect | strength ± SE | Δχ² | p (Bonferroni) | match | identifiability | "
@@ -333,27 +342,29 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
   md += "\n## 3. How far the gap closes\n\n";
   md += fmt::format(
       "Each model recalibrated and run, not predicted: the base parameters alone, then with "
-      "each top effect and its strength, by Gauss–Newton from the linear step of §2 ({} "
-      "further steps, the sensitivities run again at each point); the best point run is kept. "
-      "Closure = (χ²_base − χ²)/(χ²_base − n), the share of the gap above the replicate-scatter "
-      "floor.\n\n",
+      "each top effect and its strength, by trust-region Gauss–Newton from the linear model of "
+      "§2 ({} further steps, the sensitivities run again at each best point); the best point "
+      "run is kept. Closure = (χ²_base − χ²)/(χ²_base − n), the share of the gap above the "
+      "replicate-scatter floor. χ²_t sums the rows' normal scores (z for Student's t with the "
+      "replicates' degrees of freedom): the verdict's tests take it.\n\n",
       d.iterations);
   md +=
-      "| model | k | χ² (n) | AICc | BIC | closure | held-out χ² (n) | held-out closure |\n"
-      "|---|---|---|---|---|---|---|---|\n";
+      "| model | k | χ² (n) | χ²_t | AICc | BIC | closure | held-out χ² (n) | held-out closure |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   std::vector<const ModelGap*> all{&res.base};
   for (const ModelGap& g : res.confirmed)
     all.push_back(&g);
   for (const ModelGap* g : all)
     md += fmt::format(
-        "| {} | {} | {:.2f} ({}) | {} | {} | {} | {} | {} |\n", g->label, g->parameters, g->chi2,
-        g->n, fixed(g->aicc), fixed(g->bic), g == &res.base ? "" : pct(g->closure),
+        "| {} | {} | {:.2f} ({}) | {:.2f} | {} | {} | {} | {} | {} |\n", g->label, g->parameters,
+        g->chi2, g->n, g->chi2_t, fixed(g->aicc), fixed(g->bic),
+        g == &res.base ? "" : pct(g->closure),
         g->n_held_out ? fmt::format("{:.2f} ({})", g->chi2_held_out, g->n_held_out) : "—",
         g == &res.base || !g->n_held_out ? "" : pct(g->closure_held_out));
   for (const ModelGap& g : res.confirmed) {
     md += fmt::format(
-        "\n### {}\n\nχ² at each iteration's point: {:.2f} (the best: iteration {}; −1: none beat "
-        "the base model){}.\n\n",
+        "\n### {}\n\nχ² at each point run, the retries of a step included: {:.2f} (the best: "
+        "step {}; −1: none beat the base model){}.\n\n",
         g.label, fmt::join(g.chi2_history, ", "), g.best_iteration,
         g.effect >= 0 ? fmt::format("; strength {:.4g}", g.strength) : "");
     for (std::size_t c = 0; c < g.overrides.size(); ++c)

@@ -13,29 +13,26 @@
 namespace stalk::diagnose {
 namespace {
 
-/// The start of a recalibration at the linear step δ ln p (clamped to |δ| ≤ ln 3, the inactive
-/// parameters left at 0).
-Eigen::VectorXd start_x(const DiagnosisResult& res, const Eigen::VectorXd& step) {
-  const auto n = static_cast<Eigen::Index>(res.active.size());
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-  for (Eigen::Index j = 0; j < n; ++j)
-    if (res.active[static_cast<std::size_t>(j)] && step.size() > j)
-      x(j) = std::clamp(step(j), -std::log(3.0), std::log(3.0));
-  return x;
-}
-
-/// The recalibration with effect e at its estimated strength (its reference strength where
-/// the attribution could not estimate one).
-RecalibrationStart effect_start(const Diagnosis& d, const DiagnosisResult& res, int e) {
-  const EffectScore& s = res.attribution.scores[static_cast<std::size_t>(e)];
+/// A recalibration from the base model's linear model (§23.3), with effect e (−1: none); the
+/// effect's first strength is the attribution's estimate, or its reference where there is none.
+RecalibrationStart start_at_base(const Diagnosis& d, const DiagnosisResult& res, int e) {
+  const Attribution& a = res.attribution;
+  RecalibrationStart st;
+  st.effect = e, st.active = res.active, st.parameters = a.rank;
+  st.jacobian = a.jacobian, st.residual = a.residual;
+  if (e < 0) {
+    st.label = "recalibrated";
+    return st;
+  }
+  const EffectScore& s = a.scores[static_cast<std::size_t>(e)];
   const EffectInfo& info = *d.effects[static_cast<std::size_t>(e)];
-  const double strength = s.applies && std::isfinite(s.strength) ? s.strength : info.reference;
-  return {"recalibrated + " + std::string(info.name),
-          e,
-          start_x(res, res.attribution.step_with(e, strength)),
-          strength,
-          res.active,
-          res.attribution.rank + 1};
+  st.label = "recalibrated + " + std::string(info.name);
+  st.parameters = a.rank + 1;
+  if (s.applies && std::isfinite(s.strength))
+    st.signature = a.signatures.col(e);
+  else
+    st.strength = info.reference;
+  return st;
 }
 
 }  // namespace
@@ -44,7 +41,7 @@ ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
                           const DiagnosisResult& res, int e, const std::filesystem::path& folder,
                           const DiagnosisControl& control) {
   const Evaluator ev(d, library);
-  return recalibrate(ev, effect_start(d, res, e), res.base, folder, control);
+  return recalibrate(ev, start_at_base(d, res, e), res.base, folder, control);
 }
 
 DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& library,
@@ -190,15 +187,14 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   for (int j = 0; j < n_absorb; ++j)
     res.active[static_cast<std::size_t>(j)] = jac.col(j).norm() > 1e-9 * largest && largest > 0;
   std::vector<RecalibrationStart> starts;
-  starts.push_back({"recalibrated", -1, start_x(res, res.attribution.base_step), 0.0, res.active,
-                    res.attribution.rank});
+  starts.push_back(start_at_base(d, res, -1));
   int added = 0;
   for (const int e : res.attribution.ranking) {
     if (added >= d.confirm_effects) break;
     const EffectScore& s = res.attribution.scores[static_cast<std::size_t>(e)];
     if (!(s.delta_chi2 > 0)) break;
     ++added;
-    starts.push_back(effect_start(d, res, e));
+    starts.push_back(start_at_base(d, res, e));
   }
   for (std::size_t m = 0; m < starts.size(); ++m)
     res.confirmed.push_back(recalibrate(ev, starts[m], res.base,
@@ -216,34 +212,34 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
           "undetermined: the {} base parameters can meet all {} rows (rank {}), so the data "
           "test nothing; give more quantities or load cases, or absorb fewer parameters",
           d.absorb.size(), a.n, a.rank);
-    } else if (const double p0 = chi_square_tail(recal.chi2, nu); p0 >= d.alpha) {
+    } else if (const double p0 = chi_square_tail(recal.chi2_t, nu); p0 >= d.alpha) {
       res.verdict = "consistent";
       res.verdict_text = fmt::format(
           "consistent: the recalibrated base model meets the calibration rows within their "
-          "noise (χ² {:.2f} over {} rows, ν = {}, p = {:.2g}; the base model {:.2f})",
-          recal.chi2, recal.n, nu, p0, res.base.chi2);
+          "noise (χ²_t {:.2f} over {} rows, ν = {}, p = {:.2g}; the base model {:.2f})",
+          recal.chi2_t, recal.n, nu, p0, res.base.chi2_t);
     } else {
       const ModelGap* best = nullptr;
       for (std::size_t m = 1; m < res.confirmed.size(); ++m)
-        if (best == nullptr || res.confirmed[m].chi2 < best->chi2) best = &res.confirmed[m];
-      const double drop = best != nullptr ? recal.chi2 - best->chi2 : 0.0;
+        if (best == nullptr || res.confirmed[m].chi2_t < best->chi2_t) best = &res.confirmed[m];
+      const double drop = best != nullptr ? recal.chi2_t - best->chi2_t : 0.0;
       const double p_drop = std::min(1.0, n_apply * chi_square_tail(drop, 1.0));
       if (best != nullptr && drop > 0 && p_drop < d.alpha) {
         res.named = best->effect;
-        const double p1 = nu - 1 > 0 ? chi_square_tail(best->chi2, nu - 1) : 1.0;
+        const double p1 = nu - 1 > 0 ? chi_square_tail(best->chi2_t, nu - 1) : 1.0;
         res.verdict = p1 >= d.alpha ? "explained" : "partly explained";
         res.verdict_text = fmt::format(
-            "{} by {} at strength {:.3g}: recalibrated with it the model's χ² falls from {:.2f} "
+            "{} by {} at strength {:.3g}: recalibrated with it the model's χ²_t falls from {:.2f} "
             "to {:.2f} over {} rows (likelihood ratio p = {:.2g}, Bonferroni over {} effects); "
             "what is left is {}within the noise (p = {:.2g})",
             res.verdict, d.effects[static_cast<std::size_t>(best->effect)]->name, best->strength,
-            recal.chi2, best->chi2, best->n, p_drop, n_apply, p1 >= d.alpha ? "" : "not ", p1);
+            recal.chi2_t, best->chi2_t, best->n, p_drop, n_apply, p1 >= d.alpha ? "" : "not ", p1);
       } else {
         res.verdict = "unexplained";
         res.verdict_text = fmt::format(
-            "unexplained: the recalibrated model misses the calibration rows (χ² {:.2f} over {} "
+            "unexplained: the recalibrated model misses the calibration rows (χ²_t {:.2f} over {} "
             "rows, p = {:.2g}) and {}",
-            recal.chi2, recal.n, p0,
+            recal.chi2_t, recal.n, p0,
             res.confirmed.size() > 1 ? "no effect tried removes significantly more"
                                      : "no effect was tried (confirm_effects: 0)");
       }
@@ -253,11 +249,11 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   std::vector<std::string> held;
   for (const ModelGap& g : res.confirmed)
     if (g.n_held_out > 0) {
-      const double p = chi_square_tail(g.chi2_held_out, g.n_held_out);
+      const double p = chi_square_tail(g.chi2_t_held_out, g.n_held_out);
       held.push_back(
-          fmt::format("{} {} (χ² {:.1f} over {} rows, p = {:.2g})", g.label,
+          fmt::format("{} {} (χ²_t {:.1f} over {} rows, p = {:.2g})", g.label,
                       p < d.alpha ? "disagrees with them" : "meets them within the noise",
-                      g.chi2_held_out, g.n_held_out, p));
+                      g.chi2_t_held_out, g.n_held_out, p));
     }
   if (!held.empty()) res.held_out = fmt::format("held-out load cases: {}", fmt::join(held, "; "));
   return res;

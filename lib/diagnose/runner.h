@@ -3,10 +3,10 @@
 //   signatures/  the base model, each absorbed parameter at p (1 + h), each effect at its
 //                reference strength, in every load case (and replicate): computed once per
 //                base model, reused by any diagnosis that names the same folder (resume).
-//   recalibrate/ the model recalibrated, and with each top effect added, by Gauss–Newton
-//                (recalibrate.h): from the signatures' linear step, `iterations` further steps
-//                with the sensitivities computed again at each point; the gap after is the
-//                simulated one of the best point, not a prediction.
+//   recalibrate/ the model recalibrated, and with each top effect added, by trust-region
+//                Gauss–Newton (recalibrate.h): a first step from the signatures, `iterations`
+//                further steps from the sensitivities computed again at the best point; the
+//                gap after is the simulated one of the best point, not a prediction.
 #pragma once
 
 #include <atomic>
@@ -34,6 +34,7 @@ struct ModelGap {
   std::vector<GapRow> rows;
   std::vector<std::filesystem::path> runs;  ///< per load case, its (first replicate's) folder
   double chi2 = 0.0, chi2_held_out = 0.0;
+  double chi2_t = 0.0, chi2_t_held_out = 0.0;  ///< Σ q², the normal scores (gap.h): the tests'
   int n = 0, n_held_out = 0;
   double aicc = 0.0, bic = 0.0;
   double closure = 0.0, closure_held_out = 0.0;  ///< against the base model

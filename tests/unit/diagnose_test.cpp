@@ -116,14 +116,46 @@ TEST_CASE("z, closure and the information criteria", "[diagnose]") {
   score_rows(rows);
   STALK_CHECK_REL(rows[0].se, 5, 1e-12);
   STALK_CHECK_REL(rows[0].z, 2, 1e-12);
-  STALK_CHECK_REL(rows[0].p, 0.0455002638963584, 1e-9);  // 2 (1 − Φ(2))
+  // Four replicates: Student's t with 3 degrees of freedom, 2 P(t_3 > 2) = 0.139 (not the
+  // normal 0.0455).
+  CHECK(rows[0].dof == 3.0);
+  STALK_CHECK_REL(
+      rows[0].p, 2 * (0.5 - std::atan(2 / std::sqrt(3.0)) / M_PI - 2 * std::sqrt(3.0) / (7 * M_PI)),
+      1e-9);  // 2 P(t_3 > t) = 1 − (2/π)(atan(t/√3) + √3 t/(3 + t²))
   STALK_CHECK_REL(rows[0].relative_error, 0.1, 1e-12);
+  // An assumed SD is known: the normal reference.
+  rows[0].sd_assumed = true;
+  score_rows(rows);
+  CHECK(std::isinf(rows[0].dof));
+  STALK_CHECK_REL(rows[0].p, 0.0455002638963584, 1e-9);  // 2 (1 − Φ(2))
+  // Simulated replicates add their own degrees of freedom (Welch–Satterthwaite):
+  // a = 0.5²/4, b = 0.3²/3, ν = (a + b)²/(a²/3 + b²/2) = 4.8835.
+  rows[0].sd_assumed = false, rows[0].measured_sd = 0.5, rows[0].simulated_sd = 0.3;
+  rows[0].n_simulated = 3;
+  score_rows(rows);
+  STALK_CHECK_REL(rows[0].dof, 4.88347205707491, 1e-12);
   STALK_CHECK_REL(closure(30, 10, 10), 1.0, 1e-12);
   STALK_CHECK_REL(closure(30, 20, 10), 0.5, 1e-12);
   CHECK(std::isnan(closure(8, 4, 10)));  // within the floor: nothing to close
   STALK_CHECK_REL(aicc(10, 2, 10), 10 + 4 + 12.0 / 7, 1e-12);
   STALK_CHECK_REL(bic(10, 2, 10), 10 + 2 * std::log(10.0), 1e-12);
   STALK_CHECK_REL(chi_square_tail(3.841458820694124, 1), 0.05, 1e-9);
+}
+
+TEST_CASE("the normal score of a t statistic", "[diagnose]") {
+  // The 97.5 % point of t_3 has the p of the normal's 97.5 % point.
+  STALK_CHECK_REL(normal_score(3.1824463052842638, 3), 1.9599639845400545, 1e-9);
+  // t_2: 2 P(t_2 > 2) = 1 − 2/√6, whose normal score is 1.33005.
+  STALK_CHECK_REL(normal_score(-2.0, 2), 1.3300450792132876, 1e-9);
+  // A row at z = 10 from four replicates is as likely as a normal one at 3.07.
+  STALK_CHECK_REL(normal_score(10.0, 3), 3.071705073078868, 1e-9);
+  CHECK(normal_score(-2.5, std::numeric_limits<double>::infinity()) == 2.5);
+  // χ²_t sums the scores of the rows with a z.
+  std::vector<GapRow> rows(3);
+  rows[0].z = 10.0, rows[0].dof = 3;
+  rows[1].z = 2.0, rows[1].dof = std::numeric_limits<double>::infinity();
+  rows[2].z = std::nan("");
+  STALK_CHECK_REL(chi_square_t(rows, false), 3.071705073078868 * 3.071705073078868 + 4.0, 1e-9);
 }
 
 TEST_CASE("the expected range of normal samples", "[diagnose]") {
