@@ -33,9 +33,8 @@ double welch_dof(double a, double dof_a, double b, double dof_b) {
 
 double normal_score(double z, double dof) {
   if (!std::isfinite(z)) return kNaN;
-  if (std::isinf(dof)) return std::abs(z);
-  const double tail = upper_tail(z, dof);
-  if (!(tail > 0)) return std::abs(z);
+  if (std::isinf(dof) || !(dof > 0)) return std::abs(z);
+  const double tail = std::max(upper_tail(z, dof), std::numeric_limits<double>::denorm_min());
   return boost::math::quantile(boost::math::complement(boost::math::normal(), tail));
 }
 

@@ -19,6 +19,7 @@
 // table says which.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,8 @@ struct GapRow {
   bool sd_assumed = false;  ///< the SD is assumed_cv · |mean|
   double simulated = 0.0, simulated_sd = 0.0;
   int n_simulated = 1;
-  double se = 0.0;   ///< the SE above (NaN without an SD)
-  double dof = 0.0;  ///< ν above (∞: the SE is known)
+  double se = 0.0;                                       ///< the SE above (NaN without an SD)
+  double dof = std::numeric_limits<double>::infinity();  ///< ν above (∞: the SE is known)
   double relative_error = 0.0, z = 0.0, p = 0.0, controlled = 0.0;
   bool flagged = false;
 };
@@ -56,7 +57,8 @@ double chi_square(const std::vector<GapRow>& rows, bool held_out, int& n);
 /// Σ q² over the same rows: the normal scores of their z for their ν.
 double chi_square_t(const std::vector<GapRow>& rows, bool held_out);
 
-/// q = Φ⁻¹(1 − p/2) with p = 2 P(t_ν > |z|); |z| itself for ν = ∞ or where p underflows.
+/// q = Φ⁻¹(1 − p/2) with p = 2 P(t_ν > |z|); |z| itself for ν = ∞ (or ν ≤ 0); where the tail
+/// underflows, the score of the least positive double (38.6).
 double normal_score(double z, double dof);
 
 /// P(χ²_ν > x).

@@ -91,13 +91,14 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
       start.jacobian.rows() != lin.r.size())
     throw std::logic_error("recalibrate: the linear model's rows are not the base model's");
   lin.a = Eigen::MatrixXd::Zero(lin.r.size(), n_v);
+  const bool has_signature = start.signature.size() == lin.r.size() && start.signature.allFinite();
   for (Eigen::Index k = 0; k < n_v; ++k)
     if (columns[static_cast<std::size_t>(k)] < n_p)
       lin.a.col(k) = start.jacobian.col(columns[static_cast<std::size_t>(k)]) *
                      scale[static_cast<std::size_t>(k)];
-    else if (start.signature.size() == lin.r.size() && start.signature.allFinite())
+    else if (has_signature)
       lin.a.col(k) = start.signature * scale[static_cast<std::size_t>(k)];
-  const bool no_estimate = info != nullptr && start.signature.size() != lin.r.size();
+  const bool no_estimate = info != nullptr && !has_signature;
 
   // The point x_best + scale·δ, every ln p within ±ln 3 and s within its range.
   const auto point_of = [&](const Eigen::VectorXd& delta, Eigen::VectorXd& x, double& s) {
@@ -178,7 +179,7 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
       radius = 0.5 * delta.norm();
     best = g, best.best_iteration = step, best_x = x, best_s = s, best_point = p;
     retry = 0;
-    if (step == d.iterations) break;
+    if (step >= d.iterations) break;
 
     // The sensitivities at the new best point.
     const std::vector<int> which = fitted_rows(best.rows);

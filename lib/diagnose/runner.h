@@ -39,8 +39,9 @@ struct ModelGap {
   double aicc = 0.0, bic = 0.0;
   double closure = 0.0, closure_held_out = 0.0;  ///< against the base model
   Eigen::VectorXd parameters_log;    ///< δ ln p of the absorbed parameters (empty: base)
-  std::vector<double> chi2_history;  ///< χ² of the calibration rows at each iteration's point
-  int best_iteration = 0;
+  std::vector<double> chi2_history;  ///< χ² of the calibration rows at each point run, in order
+                                     ///< (a step's retries included)
+  int best_iteration = 0;            ///< the step whose point is kept (−1: the base model)
 };
 
 struct DiagnosisResult {

@@ -10,7 +10,7 @@ TrustStep trust_region_step(const Eigen::MatrixXd& a, const Eigen::VectorXd& r, 
   TrustStep t;
   t.delta = Eigen::VectorXd::Zero(a.cols());
   t.predicted_chi2 = r.squaredNorm();
-  if (a.size() == 0 || r.size() == 0) return t;
+  if (a.size() == 0 || r.size() == 0 || !(radius > 0)) return t;
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd sv = svd.singularValues();
   const double tol = std::max(floor, 1e-9 * sv(0));

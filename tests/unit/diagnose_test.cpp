@@ -150,6 +150,11 @@ TEST_CASE("the normal score of a t statistic", "[diagnose]") {
   // A row at z = 10 from four replicates is as likely as a normal one at 3.07.
   STALK_CHECK_REL(normal_score(10.0, 3), 3.071705073078868, 1e-9);
   CHECK(normal_score(-2.5, std::numeric_limits<double>::infinity()) == 2.5);
+  // Where the t tail underflows the score stays at that of the least double, not |z|.
+  const double far = normal_score(1e6, 100);
+  CHECK(far > 38);
+  CHECK(far < 39);
+  CHECK(normal_score(1e3, 100) <= far);
   // χ²_t sums the scores of the rows with a z.
   std::vector<GapRow> rows(3);
   rows[0].z = 10.0, rows[0].dof = 3;
