@@ -25,16 +25,15 @@ double contact_energy(const contact::ContactForces& f, double overlap, const Vec
 }  // namespace
 
 void Simulation::interaction_blocks() {
-  for_split_blocks(bonds_.size(), bond_split_,
-                   [&](std::size_t b, std::size_t i, std::size_t e) { bond_block(b, i, e); });
-  for_split_blocks(contacts_.size(), contact_split_,
-                   [&](std::size_t b, std::size_t i, std::size_t e) { contact_block(b, i, e); });
+  for_blocks(bonds_.size(),
+             [&](std::size_t b, std::size_t i, std::size_t e) { bond_block(b, i, e); });
+  for_blocks(contacts_.size(),
+             [&](std::size_t b, std::size_t i, std::size_t e) { contact_block(b, i, e); });
   for_blocks(tool_contacts_.size(),
              [&](std::size_t b, std::size_t i, std::size_t e) { tool_contact_block(b, i, e); });
 }
 
 void Simulation::compute_forces() {
-  balance_interactions();
   parallel_region(settings_.n_threads, [&] { interaction_blocks(); });
   finish_interactions();
   parallel_region(settings_.n_threads, [&] {
@@ -87,14 +86,13 @@ void Simulation::bond_block(std::size_t blk, std::size_t begin, std::size_t end)
   bond::BondLanes lanes;  // on the stack: the step loop does not allocate
   std::uint32_t row[bond::kLanes];
   double released = 0.0;
-  std::int64_t n_broken = 0, n_intact = 0;
+  std::int64_t n_broken = 0;
   std::size_t k = begin;
   while (k < end) {
     int n = 0;
     for (; k < end && n < bond::kLanes; ++k)
       if (bonds_.status[k] == store::BondStatus::intact) row[n++] = static_cast<std::uint32_t>(k);
     if (n == 0) break;
-    n_intact += n;
     bond::load_rows(lanes, n, row, columns);
     bond::update_lanes(lanes, n, increment_dt_);
     for (int l = 0; l < n; ++l)
@@ -111,7 +109,6 @@ void Simulation::bond_block(std::size_t blk, std::size_t begin, std::size_t end)
   part_.bond_released[blk] = released;
   part_.bond_damped[blk] = 0.0;
   part_.n_broken[blk] = n_broken;
-  part_.bond_work[blk] = static_cast<double>(n_intact);
 }
 
 double Simulation::break_bond(std::size_t k, const bond::BondState& s, bond::FailureMode mode) {
@@ -178,7 +175,6 @@ void Simulation::damped_bond_block(std::size_t blk, std::size_t begin, std::size
 void Simulation::contact_block(std::size_t blk, std::size_t begin, std::size_t end) {
   const bool bonded_contact = settings_.bonded_pairs_contact;
   double dissipated = 0.0;
-  std::size_t n_touching = 0;
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t i = contacts_.i[k], j = contacts_.j[k];
     const Vec3 d = particles_.position[i] - particles_.position[j];
@@ -199,7 +195,6 @@ void Simulation::contact_block(std::size_t blk, std::size_t begin, std::size_t e
       contacts_.overlap[k] = 0.0;
       continue;
     }
-    ++n_touching;
     const double distance = std::sqrt(d2);
     const double overlap = ri + rj - distance;
     const Vec3 old_force = contacts_.force[k];
@@ -236,7 +231,6 @@ void Simulation::contact_block(std::size_t blk, std::size_t begin, std::size_t e
     contacts_.energy[k] = energy;
   }
   part_.contact[blk] = dissipated;
-  part_.contact_work[blk] = static_cast<double>(n_touching) + (end - begin) / 16.0;
 }
 
 void Simulation::tool_contact_block(std::size_t blk, std::size_t begin, std::size_t end) {

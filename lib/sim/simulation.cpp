@@ -158,7 +158,6 @@ void Simulation::step() {
         }
         // 3: neighbours.
         if (needs_rebuild()) rebuild();
-        balance_interactions();
       } catch (...) {
         failure = std::current_exception();
       }
@@ -214,11 +213,6 @@ void Simulation::run(std::int64_t n_steps) {
     step();
 }
 
-void Simulation::balance_interactions() {
-  balance_split(part_.bond_work, n_blocks(bonds_.size()), bond_split_);
-  balance_split(part_.contact_work, n_blocks(contacts_.size()), contact_split_);
-}
-
 void Simulation::size_partials() {
   // Called at the end of every rebuild, the one place the stores grow, so the step loop does
   // not allocate.
@@ -229,9 +223,6 @@ void Simulation::size_partials() {
   grow(part_.kick, np), grow(part_.drift_max, np), grow(part_.first_bad, np);
   grow(part_.bond_released, nb), grow(part_.bond_damped, nb), grow(part_.n_broken, nb);
   grow(part_.contact, n_blocks(contacts_.i.capacity()));
-  grow(part_.bond_work, nb), grow(part_.contact_work, n_blocks(contacts_.i.capacity()));
-  const auto n_split = static_cast<std::size_t>(std::max(1, settings_.n_threads)) + 1;
-  grow(bond_split_, n_split), grow(contact_split_, n_split);
   grow(part_.tool, n_blocks(tool_contacts_.particle.capacity()));
   if (stability_rows_.stiffness_t.size() != particles_.size())
     stability_rows_.reset(particles_.size());

@@ -138,7 +138,6 @@ class Simulation {
   void tool_contact_block(std::size_t block, std::size_t begin, std::size_t end);
   void gather_block(std::size_t begin, std::size_t end);
   void size_partials();
-  void balance_interactions();  ///< the threads' shares of the next interaction pass
   void finish_drift();
   void finish_interactions();
   bool needs_rebuild() const;
@@ -192,11 +191,7 @@ class Simulation {
   struct Partials {
     std::vector<double> kick, drift_max, bond_released, bond_damped, contact, tool;
     std::vector<std::int64_t> first_bad, n_broken;
-    /// The work of each bond and contact block at its last pass (intact bonds; touching
-    /// contacts and 1/16 per row), which splits the next pass between the threads.
-    std::vector<double> bond_work, contact_work;
   } part_;
-  std::vector<std::size_t> bond_split_, contact_split_;  ///< per thread (blocks.h)
   std::vector<std::uint8_t> broke_;
   double max_drift_sq_ = 0.0;
 
