@@ -12,19 +12,26 @@ Eigen::VectorXd Attribution::step_with(int e, double s) const {
   return j_pinv * (residual - signatures.col(e) * s);
 }
 
+int kept_singular_values(const Eigen::VectorXd& sv, double floor) {
+  const double tol = 1e-9 * (sv.size() > 0 ? sv(0) : 0.0);
+  int rank = 0;
+  while (rank < sv.size() && sv(rank) > tol && sv(rank) >= floor)
+    ++rank;
+  return rank;
+}
+
 Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& a, int& rank, Eigen::MatrixXd* basis,
-                               double floor) {
+                               double floor, Eigen::VectorXd* singular) {
   rank = 0;
   if (a.size() == 0) return Eigen::MatrixXd::Zero(a.cols(), a.rows());
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd sv = svd.singularValues();
-  const double tol = 1e-9 * (sv.size() > 0 ? sv(0) : 0.0);
-  while (rank < sv.size() && sv(rank) > tol && sv(rank) >= floor)
-    ++rank;
+  rank = kept_singular_values(sv, floor);
   Eigen::VectorXd inv = Eigen::VectorXd::Zero(sv.size());
   for (int k = 0; k < rank; ++k)
     inv(k) = 1.0 / sv(k);
   if (basis != nullptr) *basis = svd.matrixU().leftCols(rank);
+  if (singular != nullptr) *singular = sv;
   return svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
 }
 
@@ -38,9 +45,8 @@ Attribution attribute(const Eigen::VectorXd& r, const Eigen::MatrixXd& base,
   // The column space of the base sensitivities and the pseudo-inverse, by SVD.
   Eigen::MatrixXd q(a.n, 0);
   if (base.cols() > 0) {
-    a.j_pinv = pseudo_inverse(base, a.rank, &q, 1.0 / kParameterHalfRange);
-    a.singular_values =
-        Eigen::JacobiSVD<Eigen::MatrixXd>(base).singularValues() * kParameterHalfRange;
+    a.j_pinv = pseudo_inverse(base, a.rank, &q, 1.0 / kParameterHalfRange, &a.singular_values);
+    a.singular_values *= kParameterHalfRange;
     a.base_step = a.j_pinv * r;
   }
   const auto perp = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {

@@ -63,10 +63,15 @@ struct EffectRange {
   bool applies = true;
 };
 
-/// The pseudo-inverse of `a` by SVD, singular values above 1e-9 of the largest and ≥ `floor`
-/// kept; their count in `rank` (and U's columns of them in `basis`, when given).
+/// How many of the singular values `sv` (largest first) are kept: those above 1e-9 of the
+/// largest and ≥ `floor` (the rank rule of the attribution and the trust-region step).
+int kept_singular_values(const Eigen::VectorXd& sv, double floor);
+
+/// The pseudo-inverse of `a` by SVD on its kept singular values; their count in `rank` (and
+/// U's columns of them in `basis`, all singular values in `singular`, when given).
 Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& a, int& rank,
-                               Eigen::MatrixXd* basis = nullptr, double floor = 0.0);
+                               Eigen::MatrixXd* basis = nullptr, double floor = 0.0,
+                               Eigen::VectorXd* singular = nullptr);
 
 Attribution attribute(const Eigen::VectorXd& residual, const Eigen::MatrixXd& base,
                       const Eigen::MatrixXd& signatures, const std::vector<EffectRange>& ranges,

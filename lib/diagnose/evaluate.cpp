@@ -237,4 +237,21 @@ Eigen::VectorXd standardised_change(const std::vector<GapRow>& rows, const std::
   return out;
 }
 
+std::vector<int> fitted_rows(const std::vector<GapRow>& rows) {
+  std::vector<int> which;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (!rows[i].held_out && std::isfinite(rows[i].z)) which.push_back(static_cast<int>(i));
+  return which;
+}
+
+Eigen::VectorXd standardised_residual(const std::vector<GapRow>& rows,
+                                      const std::vector<int>& which) {
+  Eigen::VectorXd r(static_cast<Eigen::Index>(which.size()));
+  for (std::size_t i = 0; i < which.size(); ++i) {
+    const GapRow& row = rows[static_cast<std::size_t>(which[i])];
+    r(static_cast<Eigen::Index>(i)) = (row.measured - row.simulated) / row.se;
+  }
+  return r;
+}
+
 }  // namespace stalk::diagnose

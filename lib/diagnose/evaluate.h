@@ -86,6 +86,13 @@ Eigen::VectorXd standardised_difference(const std::vector<GapRow>& rows,
 /// thrown apart by the energy the bonds release: its curve up to then stands).
 bool is_usable(const study::RunRecord& rec);
 
+/// The rows a linear model is formed over: the calibration rows (not held out) with a finite z.
+std::vector<int> fitted_rows(const std::vector<GapRow>& rows);
+
+/// r_i = (measured − simulated)/SE of the rows listed in `which`.
+Eigen::VectorXd standardised_residual(const std::vector<GapRow>& rows,
+                                      const std::vector<int>& which);
+
 /// The index of each row's quantity within its load case.
 std::vector<std::size_t> quantity_indices(const std::vector<GapRow>& rows, int n_cases);
 

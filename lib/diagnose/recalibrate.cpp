@@ -32,14 +32,6 @@ std::vector<std::vector<std::string>> point_overrides(const Evaluator& ev, int e
   return out;
 }
 
-/// The rows a linear model is formed over: the calibration rows with a finite z.
-std::vector<int> fitted_rows(const std::vector<GapRow>& rows) {
-  std::vector<int> which;
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    if (!rows[i].held_out && std::isfinite(rows[i].z)) which.push_back(static_cast<int>(i));
-  return which;
-}
-
 /// A point run: its study, records and folder (a curve transform's column is read from them).
 struct RunPoint {
   study::Study study;
@@ -212,11 +204,7 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
     }
     const std::vector<std::size_t> q = quantity_indices(best.rows, ev.n_cases());
     const double compliance = transform ? best_s : 0.0;
-    lin.r.resize(static_cast<Eigen::Index>(which.size()));
-    for (std::size_t i = 0; i < which.size(); ++i) {
-      const GapRow& row = best.rows[static_cast<std::size_t>(which[i])];
-      lin.r(static_cast<Eigen::Index>(i)) = (row.measured - row.simulated) / row.se;
-    }
+    lin.r = standardised_residual(best.rows, which);
     lin.a = Eigen::MatrixXd::Zero(lin.r.size(), n_v);
     int point = 0;
     for (Eigen::Index k = 0; k < n_v; ++k) {

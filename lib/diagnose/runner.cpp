@@ -116,17 +116,11 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   finish_gap(res.base, nullptr);
 
   // Stage 2: the linear attribution over the calibration load cases' rows.
-  for (std::size_t i = 0; i < res.base.rows.size(); ++i)
-    if (!res.base.rows[i].held_out && std::isfinite(res.base.rows[i].z))
-      res.attribution_rows.push_back(static_cast<int>(i));
+  res.attribution_rows = fitted_rows(res.base.rows);
   const std::vector<int>& which = res.attribution_rows;
   const std::vector<std::size_t> q = quantity_indices(res.base.rows, n_cases);
   const auto n_rows = static_cast<Eigen::Index>(which.size());
-  Eigen::VectorXd resid(n_rows);
-  for (Eigen::Index i = 0; i < n_rows; ++i) {
-    const GapRow& r = res.base.rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])];
-    resid(i) = (r.measured - r.simulated) / r.se;
-  }
+  const Eigen::VectorXd resid = standardised_residual(res.base.rows, which);
   Eigen::MatrixXd jac(n_rows, n_absorb), sigm(n_rows, n_effects);
   for (int j = 0; j < n_absorb; ++j) {
     const AbsorbParameter& a = d.absorb[static_cast<std::size_t>(j)];

@@ -1,6 +1,7 @@
 #include "diagnose/trust_region.h"
 
-#include <algorithm>
+#include "diagnose/attribution.h"
+
 #include <cmath>
 
 namespace stalk::diagnose {
@@ -13,9 +14,7 @@ TrustStep trust_region_step(const Eigen::MatrixXd& a, const Eigen::VectorXd& r, 
   if (a.size() == 0 || r.size() == 0 || !(radius > 0)) return t;
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd sv = svd.singularValues();
-  const double tol = std::max(floor, 1e-9 * sv(0));
-  while (t.rank < sv.size() && sv(t.rank) >= tol && sv(t.rank) > 0)
-    ++t.rank;
+  t.rank = kept_singular_values(sv, floor);
   if (t.rank == 0) return t;
   const Eigen::VectorXd sigma = sv.head(t.rank);
   const Eigen::VectorXd b = svd.matrixU().leftCols(t.rank).transpose() * r;
