@@ -5,10 +5,12 @@
 // rank fixture_compliance first, estimate its strength (the recalibrated one within 15 %), and
 // the model recalibrated with it must close more of the gap than recalibration alone, so that
 // the verdict is "explained" by it.
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 
 #include <fmt/format.h>
+#include <Eigen/SVD>
 #include <nlohmann/json.hpp>
 
 #include "diagnose/effects.h"
@@ -95,6 +97,36 @@ TEST_CASE("a diagnosis names the fixture compliance its data were made with", "[
   // recalibration steps on from it with the sensitivities run again.
   INFO("linear estimate of the compliance " << strength << " um/N");
   CHECK(std::abs(strength - 3.0) < 0.35 * 3.0);
+  // The exported linear model gives back the attribution: Σ r² is the base χ², and r with
+  // J's kept directions (σ ln 3 ≥ 1) projected out is the recalibrated χ² and, against the
+  // compliance's column, its linear strength.
+  const auto& linear = j["which"]["rows"];
+  const auto n_rows = static_cast<Eigen::Index>(linear.size());
+  REQUIRE(n_rows == j["which"]["n"].get<Eigen::Index>());
+  REQUIRE(j["which"]["absorb"].size() == 2);
+  const auto effects = j["which"]["effects"];
+  Eigen::MatrixXd jac(n_rows, 2);
+  Eigen::VectorXd resid(n_rows), compliance(n_rows);
+  for (Eigen::Index i = 0; i < n_rows; ++i) {
+    const auto& row = linear[static_cast<std::size_t>(i)];
+    resid(i) = row["residual"].get<double>();
+    for (Eigen::Index c = 0; c < 2; ++c)
+      jac(i, c) = row["jacobian"][static_cast<std::size_t>(c)].get<double>();
+    REQUIRE(row["signatures"].size() == effects.size());
+    compliance(i) = row["signatures"][0].get<double>();  // the first effect listed
+  }
+  REQUIRE(effects[0]["effect"] == "fixture_compliance");
+  CHECK(resid.squaredNorm() == Approx(j["which"]["chi2_base"].get<double>()).epsilon(1e-9));
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jac * std::log(3.0), Eigen::ComputeThinU);
+  Eigen::Index kept = 0;
+  while (kept < svd.singularValues().size() && svd.singularValues()(kept) >= 1.0)
+    ++kept;
+  const Eigen::MatrixXd u = svd.matrixU().leftCols(kept);
+  const Eigen::VectorXd rp = resid - u * (u.transpose() * resid);
+  const Eigen::VectorXd sp = compliance - u * (u.transpose() * compliance);
+  CHECK(rp.squaredNorm() ==
+        Approx(j["which"]["chi2_recalibrated"].get<double>()).epsilon(1e-6).margin(1e-9));
+  CHECK(sp.dot(rp) / sp.squaredNorm() == Approx(strength).epsilon(1e-6));
   // How far: the effect closes more of the gap than recalibration alone.
   const auto& models = j["how_far"];
   REQUIRE(models.size() == 2);
