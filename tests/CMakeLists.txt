@@ -79,7 +79,7 @@ foreach(diagnosis tomato_example tomato_literature tomato_blind)
                    "${PROJECT_SOURCE_DIR}/specimens/diagnoses/${diagnosis}.yaml" --check)
 endforeach()
 # The shipped blind tests read and check (nothing runs).
-foreach(blind tomato_blind tomato_blind_ci)
+foreach(blind tomato_blind tomato_blind_ci tomato_blind_four tomato_blind_nulls tomato_blind_fibres)
   add_test(NAME docs.blind_${blind}_checks
            COMMAND $<TARGET_FILE:stalk> blind-test
                    "${PROJECT_SOURCE_DIR}/specimens/blind/${blind}.yaml" --check)

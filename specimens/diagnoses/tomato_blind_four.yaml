@@ -1,0 +1,34 @@
+# The diagnosis of the blind test in four load cases (specimens/blind/tomato_blind_four.yaml):
+# the coarse weak-bond model of tomato_blind.yaml in tension, axial compression, short-span
+# bending and radial compression. Tension and axial compression load the wall's layers in
+# parallel, so that there a bast/core contrast of strength reads as a Weibull scatter of
+# strength (|cos| 1.00 once recalibration is removed). Bending loads the bast ring most and
+# radial compression bends the wall through its thickness; with both, that confusion is 0.80
+# and a bast/core stiffness contrast's worst one falls from 0.90 to 0.59 (null dataset D03 of
+# the run in docs/validation.md). The 60 mm specimen over a 50 mm span fails within 2-3 mm, at
+# a quarter of the 100 mm span's run time; radial compression is of the 20 mm internode between
+# flat plates (the node specimen's rings close its cavity with 1.1 mm particles).
+# `stalk blind-test` replaces the dataset with each generated one; the example dataset named
+# here has no bending or radial data, so the file does not run on its own.
+name: tomato_blind_four
+description: "Coarse weak-bond model: tension, axial and radial compression and short-span bending to failure"
+dataset: ../datasets/tomato_example
+set:
+  - "specimen.particle.radius=1.0 mm"
+  - "specimen.particle.contact_radius=1.2 mm"
+  - "specimen.bonds.critical_normal_stress=1 MPa"
+  - "specimen.bonds.critical_shear_stress=1 MPa"
+load_cases:
+  - {data: tension, case: tension, set: ["stop.displacement=8 mm", "stop.drop_to=0.8"]}
+  - {data: compress, case: compress, set: ["stop.displacement=7 mm", "stop.drop_to=0.8"]}
+  - {data: bend, case: bend,
+     set: ["specimen.length=60 mm", "fixture.span=50 mm", "stop.displacement=10 mm",
+           "stop.drop_to=0.8"]}
+  - {data: radial, case: compress,
+     set: ["fixture.type=plates", "stop.displacement=8 mm", "stop.drop_to=0.8"]}
+features: [initial_stiffness, peak_force, peak_displacement, work_to_peak]
+# Every effect of the library but taper, the blind tests' outside truth.
+effects: [bast_core_stiffness, bast_core_strength, weak_interface, node_at_load, bond_damping,
+          strength_scatter, ellipticity, anisotropy, moisture, fixture_compliance]
+confirm_effects: 1
+iterations: 1
