@@ -232,3 +232,50 @@ TEST_CASE("A turning paddle sweeps a sphere and its work balances the energy",
 
 }  // namespace
 }  // namespace stalk::test
+
+namespace stalk::test {
+namespace {
+
+/// The energy balance after damped, sliding impacts at a coarse step (about ten steps in
+/// contact), over the kinetic energy they began with.
+double coarse_impact_balance(bool on_wall) {
+  const double v = 0.5, m = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
+  const double g_other = on_wall ? 7.9e10 : kG, nu_other = on_wall ? 0.3 : kNu;
+  const double e_star = effective_modulus(kG, kNu, g_other, nu_other);
+  const double m_star = on_wall ? m : m / 2, r_star = on_wall ? kR : kR / 2;
+  const double dt = hertz(m_star, r_star, e_star, v).duration / 10;
+  SystemBuilder b;
+  b.add({0, 0, 1.0001 * kR}, kR, kRho);
+  if (!on_wall) b.add({0, 0, -1.0001 * kR}, kR, kRho);
+  sim::Settings s;
+  s.time_step = dt;
+  s.gravity = Vec3::Zero();
+  auto sim = make_simulation(b, two_materials(kG, kNu, 0.5, 0.3, 0.0, kRho), s);
+  if (on_wall) sim.add_tool(tool::Tool("floor", tool::make_plane(), 1, Vec3::Zero()));
+  sim.motion().velocity[0] = {0.3, 0, -v};
+  if (!on_wall) sim.motion().velocity[1] = {-0.3, 0, v};
+  sim.refresh();
+  const double e0 = sim.energy().balance(), k0 = sim.energy().kinetic;
+  sim.run(200);  // in contact for about 10 steps, then apart
+  const sim::Energy e = sim.energy();
+  INFO("kinetic left " << e.kinetic / k0 << ", dissipated in the contact "
+                       << e.dissipated_contact / k0);
+  CHECK(e.dissipated_contact > 0.3 * k0);  // e = 0.5 and sliding: most of it is lost
+  CHECK(e.contact_strain == 0.0);          // apart again
+  return (e.balance() - e0) / k0;
+}
+
+TEST_CASE("Damped sliding impacts at a coarse step balance their energy once apart",
+          "[verification][conservation]") {
+  // One contact at a time, resolved by ten steps only, with EDEM damping and Coulomb slip:
+  // what it stores, does and dissipates adds up to the impact's energy, on a tool and between
+  // spheres alike (the large errors of a collapsing specimen, docs/validation.md, are not
+  // those of one contact's account).
+  record_verification("7 conservation", "energy balance of a coarse damped impact on a wall",
+                      "E(0), all dissipation counted", 2e-3, coarse_impact_balance(true));
+  record_verification("7 conservation", "energy balance of a coarse damped sphere impact",
+                      "E(0), all dissipation counted", 2e-3, coarse_impact_balance(false));
+}
+
+}  // namespace
+}  // namespace stalk::test
