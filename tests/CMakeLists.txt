@@ -79,8 +79,13 @@ foreach(diagnosis tomato_example tomato_literature tomato_blind)
                    "${PROJECT_SOURCE_DIR}/specimens/diagnoses/${diagnosis}.yaml" --check)
 endforeach()
 # The shipped blind tests read and check (nothing runs).
-foreach(blind tomato_blind tomato_blind_ci tomato_blind_four tomato_blind_nulls tomato_blind_fibres)
+foreach(blind tomato_blind tomato_blind_ci tomato_blind_nulls tomato_blind_fibres)
   add_test(NAME docs.blind_${blind}_checks
            COMMAND $<TARGET_FILE:stalk> blind-test
                    "${PROJECT_SOURCE_DIR}/specimens/blind/${blind}.yaml" --check)
 endforeach()
+# The full blind test in four load cases: tomato_blind.yaml with the four-case diagnosis.
+add_test(NAME docs.blind_tomato_blind_four_checks
+         COMMAND $<TARGET_FILE:stalk> blind-test
+                 "${PROJECT_SOURCE_DIR}/specimens/blind/tomato_blind.yaml"
+                 --set diagnosis=../diagnoses/tomato_blind_four.yaml --check)

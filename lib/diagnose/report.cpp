@@ -157,24 +157,19 @@ nlohmann::json to_json(const Diagnosis& d, const DiagnosisResult& res) {
     base_step[res.absorb_labels[j]] =
         a.base_step.size() > static_cast<int>(j) ? a.base_step(static_cast<int>(j)) : 0.0;
   // The linear model itself, for scripts: each attribution row's label, its standardised
-  // residual r, and the rows of J (per ln p) and of the signatures (per unit strength).
-  const auto matrix_row = [](const Eigen::MatrixXd& m, Eigen::Index i) {
-    std::vector<double> row;
-    for (Eigen::Index c = 0; c < m.cols(); ++c)
-      row.push_back(m(i, c));
-    return row;
+  // residual r, and its rows of J (per ln p) and of the signatures (per unit strength).
+  const auto row_of = [](const Eigen::MatrixXd& m, Eigen::Index i) {
+    return std::vector<double>(m.row(i).begin(), m.row(i).end());
   };
   nlohmann::json linear = nlohmann::json::array();
-  for (std::size_t i = 0; i < res.attribution_rows.size(); ++i) {
-    const GapRow& row = res.base.rows[static_cast<std::size_t>(res.attribution_rows[i])];
-    const auto k = static_cast<Eigen::Index>(i);
-    linear.push_back(
-        {{"case", row.case_name},
-         {"feature", row.name},
-         {"residual", k < a.residual.size() ? num(a.residual(k)) : nlohmann::json()},
-         {"jacobian", k < a.jacobian.rows() ? matrix_row(a.jacobian, k) : std::vector<double>()},
-         {"signatures",
-          k < a.signatures.rows() ? matrix_row(a.signatures, k) : std::vector<double>()}});
+  for (Eigen::Index k = 0; k < a.residual.size(); ++k) {
+    const GapRow& row =
+        res.base.rows[static_cast<std::size_t>(res.attribution_rows[static_cast<std::size_t>(k)])];
+    linear.push_back({{"case", row.case_name},
+                      {"feature", row.name},
+                      {"residual", num(a.residual(k))},
+                      {"jacobian", row_of(a.jacobian, k)},
+                      {"signatures", row_of(a.signatures, k)}});
   }
   nlohmann::json confirmed = nlohmann::json::array();
   for (const ModelGap& g : res.confirmed)

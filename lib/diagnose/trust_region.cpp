@@ -1,8 +1,8 @@
 #include "diagnose/trust_region.h"
 
-#include "diagnose/attribution.h"
-
 #include <cmath>
+
+#include "diagnose/attribution.h"
 
 namespace stalk::diagnose {
 

@@ -1,5 +1,6 @@
-# The diagnosis of the blind test in four load cases (specimens/blind/tomato_blind_four.yaml):
-# the coarse weak-bond model of tomato_blind.yaml in tension, axial compression, short-span
+# The diagnosis of the blind test in four load cases (`stalk blind-test
+# specimens/blind/tomato_blind.yaml --set diagnosis=../diagnoses/tomato_blind_four.yaml`): the
+# coarse weak-bond model of tomato_blind.yaml in tension, axial compression, short-span
 # bending and radial compression. Tension and axial compression load the wall's layers in
 # parallel, so that there a bast/core contrast of strength reads as a Weibull scatter of
 # strength (|cos| 1.00 once recalibration is removed). Bending loads the bast ring most and

@@ -13,6 +13,7 @@
 #include <Eigen/SVD>
 #include <nlohmann/json.hpp>
 
+#include "diagnose/attribution.h"
 #include "diagnose/effects.h"
 #include "loadcase/curve_file.h"
 #include "support.h"
@@ -118,9 +119,7 @@ TEST_CASE("a diagnosis names the fixture compliance its data were made with", "[
   REQUIRE(effects[0]["effect"] == "fixture_compliance");
   CHECK(resid.squaredNorm() == Approx(j["which"]["chi2_base"].get<double>()).epsilon(1e-9));
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jac * std::log(3.0), Eigen::ComputeThinU);
-  Eigen::Index kept = 0;
-  while (kept < svd.singularValues().size() && svd.singularValues()(kept) >= 1.0)
-    ++kept;
+  const int kept = diagnose::kept_singular_values(svd.singularValues(), 1.0);
   const Eigen::MatrixXd u = svd.matrixU().leftCols(kept);
   const Eigen::VectorXd rp = resid - u * (u.transpose() * resid);
   const Eigen::VectorXd sp = compliance - u * (u.transpose() * compliance);

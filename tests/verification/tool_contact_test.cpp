@@ -230,12 +230,6 @@ TEST_CASE("A turning paddle sweeps a sphere and its work balances the energy",
                       (e.balance() - e0) / e.tool_work);
 }
 
-}  // namespace
-}  // namespace stalk::test
-
-namespace stalk::test {
-namespace {
-
 /// The energy balance after damped, sliding impacts at a coarse step (about ten steps in
 /// contact), over the kinetic energy they began with.
 double coarse_impact_balance(bool on_wall) {
