@@ -179,11 +179,15 @@ ContactForces hertz_mindlin(const HertzMindlinPair& pair, const ContactKinematic
   return out;
 }
 
-Vec3 rolling_torque(double rolling_friction, double normal_force, double lever_arm,
-                    const Vec3& spin) {
-  const double w = spin.norm();
+Vec3 rolling_torque(double capacity, const Vec3& spin, const Vec3& other_torque,
+                    double inverse_inertia, double dt) {
+  if (!(capacity > 0) || inverse_inertia == 0) return Vec3::Zero();
+  const double kick = dt * inverse_inertia;  // Δω per unit torque over the step
+  const Vec3 free = spin + kick * other_torque;
+  const double w = free.norm();
   if (w == 0) return Vec3::Zero();
-  return -(rolling_friction * normal_force * lever_arm / w) * spin;
+  const double size = kick > 0 ? std::min(capacity, w / kick) : capacity;
+  return -(size / w) * free;
 }
 
 double rayleigh_time_step(double radius, double density, double shear_modulus,

@@ -16,7 +16,15 @@
 //               ft = −St δt − γt √(St m*) vt;  if |ft| > μs fn:  ft ← μs fn ft/|ft| and
 //               δt ← −(ft + γt √(St m*) vt)/St  (sliding; the history matches the Coulomb cap),
 //   rolling (EDEM standard, type A): τi = −μr fn Ri ω̂i on each body, Ri the distance from the
-//               contact point to the body's centre, ω̂i its own unit spin (zero spin: zero).
+//               contact point to the body's centre, ω̂i its own unit spin. All of a body's
+//               rolling torques lie along its own spin, so they add to one torque of size
+//               Ci = Σ μr fn Ri, resolved once per step as a set-valued (Coulomb-like) law
+//               (rolling_torque below): it opposes ω* = ω + Δt τ_other/I, the spin the other
+//               torques alone would give, with size min(Ci, I|ω*|/Δt), so it stops a spin it
+//               can stop and never reverses one (Moreau's time stepping of dry friction).
+//               Taken explicitly, −Ci ω̂(ω) chatters: below the capacity the spin flips by
+//               Ci Δt/I every step, a first-order error in the step that drove the bonded
+//               specimens' results and miscounted the energy (docs/theory.md §12).
 //   Rayleigh step: T_R = π R √(ρ/G) / (0.1631 ν + 0.8766).
 // Damping factors γ (DampingForm):
 //   edem:              γn = γt = −2 √(5/6) β   (EDEM Creators theory reference guide, "Hertz-
@@ -133,10 +141,12 @@ double tangential_stiffness(double shear_modulus_eff, double r_star, double over
 ContactForces hertz_mindlin(const HertzMindlinPair& pair, const ContactKinematics& kin, double dt,
                             ContactState& state);
 
-/// EDEM standard rolling friction on one body: −μr fn R ω̂ (zero for zero spin). `lever_arm`
-/// is the distance from the contact point to that body's centre, `spin` its angular velocity.
-Vec3 rolling_torque(double rolling_friction, double normal_force, double lever_arm,
-                    const Vec3& spin);
+/// The rolling torque of one body over a step: −min(C, |ω*|/(Δt/I)) ω̂*, ω* = ω + (Δt/I) τ,
+/// from its rolling capacity C = Σ μr fn R over its contacts (N·m), its spin ω at the half step,
+/// the sum τ of its other torques and its inverse inertia (0, a held spin: no torque). Δt = 0
+/// gives −C ω̂. Zero when ω* = 0.
+Vec3 rolling_torque(double capacity, const Vec3& spin, const Vec3& other_torque,
+                    double inverse_inertia, double dt);
 
 /// Rayleigh time step T_R = π R √(ρ/G) / (0.1631 ν + 0.8766) (s).
 double rayleigh_time_step(double radius, double density, double shear_modulus,

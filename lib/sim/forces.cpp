@@ -37,8 +37,9 @@ void Simulation::compute_forces() {
   parallel_region(settings_.n_threads, [&] { interaction_blocks(); });
   finish_interactions();
   parallel_region(settings_.n_threads, [&] {
-    for_blocks(particles_.size(),
-               [&](std::size_t, std::size_t begin, std::size_t end) { gather_block(begin, end); });
+    for_blocks(particles_.size(), [&](std::size_t blk, std::size_t begin, std::size_t end) {
+      part_.rolling[blk] = gather_block(begin, end);
+    });
   });
 }
 
@@ -190,7 +191,7 @@ void Simulation::contact_block(std::size_t blk, std::size_t begin, std::size_t e
         dissipated += contacts_.energy[k];
         contacts_.tangential_spring[k].setZero(), contacts_.normal_force[k] = 0.0;
         contacts_.force[k].setZero(), contacts_.torque_i[k].setZero();
-        contacts_.torque_j[k].setZero(), contacts_.energy[k] = 0.0;
+        contacts_.torque_j[k].setZero(), contacts_.rolling[k] = 0.0, contacts_.energy[k] = 0.0;
       }
       contacts_.overlap[k] = 0.0;
       continue;
@@ -213,22 +214,15 @@ void Simulation::contact_block(std::size_t blk, std::size_t begin, std::size_t e
                                    overlap, n, v};
     contact::ContactState state{contacts_.tangential_spring[k]};
     const contact::ContactForces f = contact::hertz_mindlin(pair, kin, increment_dt_, state);
-    const Vec3 ti =
-        arm_i.cross(f.force) +
-        contact::rolling_torque(pair.rolling_friction, f.normal_force, arm_i.norm(), wi);
-    const Vec3 tj =
-        arm_j.cross(-f.force) +
-        contact::rolling_torque(pair.rolling_friction, f.normal_force, arm_j.norm(), wj);
     const double energy = contact_energy(f, overlap, state.tangential_spring);
     // Work of the relative motion on the contact (trapezoidal in the force), less what it
-    // stores; the rolling torques only dissipate.
-    dissipated += -0.5 * (old_force + f.force).dot(v) * dt_ - (energy - old_energy) -
-                  (ti - arm_i.cross(f.force)).dot(wi) * dt_ -
-                  (tj - arm_j.cross(-f.force)).dot(wj) * dt_;
+    // stores. The rolling torques are the particles' (gather_block).
+    dissipated += -0.5 * (old_force + f.force).dot(v) * dt_ - (energy - old_energy);
     contacts_.tangential_spring[k] = state.tangential_spring;
     contacts_.overlap[k] = overlap, contacts_.normal_force[k] = f.normal_force;
-    contacts_.force[k] = f.force, contacts_.torque_i[k] = ti, contacts_.torque_j[k] = tj;
-    contacts_.energy[k] = energy;
+    contacts_.force[k] = f.force, contacts_.torque_i[k] = arm_i.cross(f.force);
+    contacts_.torque_j[k] = arm_j.cross(-f.force);
+    contacts_.rolling[k] = pair.rolling_friction * f.normal_force, contacts_.energy[k] = energy;
   }
   part_.contact[blk] = dissipated;
 }
@@ -248,7 +242,7 @@ void Simulation::tool_contact_block(std::size_t blk, std::size_t begin, std::siz
       tool_contacts_.tangential_spring[k].setZero();
       tool_contacts_.overlap[k] = overlap, tool_contacts_.normal_force[k] = 0.0;
       tool_contacts_.force[k].setZero(), tool_contacts_.torque[k].setZero();
-      tool_contacts_.energy[k] = 0.0;
+      tool_contacts_.rolling[k] = 0.0, tool_contacts_.energy[k] = 0.0;
       dissipated += old_energy;
       continue;
     }
@@ -263,25 +257,26 @@ void Simulation::tool_contact_block(std::size_t blk, std::size_t begin, std::siz
     contact::ContactKinematics kin{r, std::isinf(m) ? 0.0 : m, overlap, n, v};
     contact::ContactState state{tool_contacts_.tangential_spring[k]};
     const contact::ContactForces f = contact::hertz_mindlin(pair, kin, increment_dt_, state);
-    const Vec3 rolling =
-        contact::rolling_torque(pair.rolling_friction, f.normal_force, arm.norm(), w);
     const double energy = contact_energy(f, overlap, state.tangential_spring);
-    dissipated +=
-        -0.5 * (old_force + f.force).dot(v) * dt_ - (energy - old_energy) - rolling.dot(w) * dt_;
+    dissipated += -0.5 * (old_force + f.force).dot(v) * dt_ - (energy - old_energy);
     tool_contacts_.tangential_spring[k] = state.tangential_spring;
     tool_contacts_.overlap[k] = overlap, tool_contacts_.normal_force[k] = f.normal_force;
-    tool_contacts_.force[k] = f.force, tool_contacts_.torque[k] = arm.cross(f.force) + rolling;
+    tool_contacts_.force[k] = f.force, tool_contacts_.torque[k] = arm.cross(f.force);
+    tool_contacts_.rolling[k] = pair.rolling_friction * f.normal_force;
     tool_contacts_.point[k] = point, tool_contacts_.energy[k] = energy;
   }
   part_.tool[blk] = dissipated;
 }
 
-void Simulation::gather_block(std::size_t begin, std::size_t end) {
+double Simulation::gather_block(std::size_t begin, std::size_t end) {
+  double rolled = 0.0;
   for (std::size_t p = begin; p < end; ++p) {
     const bool driven = motion_.driver[p] >= 0;
     Vec3 f = driven ? Vec3(Vec3::Zero())
                     : Vec3(particles_.mass[p] * settings_.gravity + motion_.external_force[p]);
     Vec3 t = Vec3::Zero();
+    double capacity = 0.0;  // Σ μr fn R of the rolling torques, all along the particle's spin
+    const double r = particles_.radius[p];
     for (std::uint32_t e = bond_offset_[p]; e < bond_offset_[p + 1]; ++e) {
       const std::uint32_t k = bond_entry_[e] >> 1;
       if (bond_entry_[e] & 1U)
@@ -295,13 +290,26 @@ void Simulation::gather_block(std::size_t begin, std::size_t end) {
         f -= contacts_.force[k], t += contacts_.torque_j[k];
       else
         f += contacts_.force[k], t += contacts_.torque_i[k];
+      if (const double c = contacts_.rolling[k]; c > 0)
+        capacity += c * (r - 0.5 * contacts_.overlap[k]);
     }
     for (std::uint32_t e = tool_offset_[p]; e < tool_offset_[p + 1]; ++e) {
       const std::uint32_t k = tool_entry_[e] >> 1;
       f += tool_contacts_.force[k], t += tool_contacts_.torque[k];
+      if (const double c = tool_contacts_.rolling[k]; c > 0)
+        capacity += c * (r - 0.5 * tool_contacts_.overlap[k]);
+    }
+    if (capacity > 0 && !(driven && grips_[motion_.driver[p]].holds_spin)) {
+      // The spin before (ω at the half step) and after the step's two half kicks.
+      const Vec3& w = motion_.angular_velocity[p];
+      const double ii = motion_.inverse_inertia[p];
+      const Vec3 rolling = contact::rolling_torque(capacity, w, t, ii, dt_);
+      t += rolling;
+      rolled -= rolling.dot(w + 0.5 * dt_ * ii * t) * dt_;
     }
     motion_.force[p] = f, motion_.torque[p] = t;
   }
+  return rolled;
 }
 
 void Simulation::sensor_pass(bool accumulate_work) {

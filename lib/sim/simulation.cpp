@@ -170,14 +170,15 @@ void Simulation::step() {
     finish_interactions();
     // ... then the sum on each particle fused with the second half kick (5).
     for_blocks(particles_.size(), [&](std::size_t blk, std::size_t begin, std::size_t end) {
-      gather_block(begin, end);
+      part_.rolling[blk] = gather_block(begin, end);
       part_.kick[blk] = kick_block(begin, end);
     });
   });
   if (failure) std::rethrow_exception(failure);
-  if (settings_.local_damping > 0)
-    for (std::size_t b = 0; b < n_blocks(particles_.size()); ++b)
-      accumulated_.dissipated_damping += part_.kick[b];
+  for (std::size_t b = 0; b < n_blocks(particles_.size()); ++b) {
+    accumulated_.dissipated_contact += part_.rolling[b];
+    if (settings_.local_damping > 0) accumulated_.dissipated_damping += part_.kick[b];
+  }
   sensor_pass(true);
   time_ += dt_;
   ++step_;
@@ -221,6 +222,7 @@ void Simulation::size_partials() {
   };
   const std::size_t np = n_blocks(particles_.size()), nb = n_blocks(bonds_.size());
   grow(part_.kick, np), grow(part_.drift_max, np), grow(part_.first_bad, np);
+  grow(part_.rolling, np);
   grow(part_.bond_released, nb), grow(part_.bond_damped, nb), grow(part_.n_broken, nb);
   grow(part_.contact, n_blocks(contacts_.i.capacity()));
   grow(part_.tool, n_blocks(tool_contacts_.particle.capacity()));

@@ -8,7 +8,8 @@
 //      and a tool together moved ≥ s
 //   4. forces: bonds, then contacts (particle pairs, particle–tool), each writing its own row;
 //      then every particle sums its rows in a fixed order (bond id, contact id): the result does
-//      not depend on the number of threads, bit for bit, and no double is added atomically
+//      not depend on the number of threads, bit for bit, and no double is added atomically;
+//      last, each particle's rolling friction is resolved against the sum (hertz_mindlin.h)
 //   5. v ← v + ½Δt F/m, ω ← ω + ½Δt T/I
 // The bond and tangential-spring increments use the half-step velocities of 1, the ones that
 // moved the centres in 2, so each increment equals the displacement of the step.
@@ -136,7 +137,7 @@ class Simulation {
   double break_bond(std::size_t k, const bond::BondState& s, bond::FailureMode mode);
   void contact_block(std::size_t block, std::size_t begin, std::size_t end);
   void tool_contact_block(std::size_t block, std::size_t begin, std::size_t end);
-  void gather_block(std::size_t begin, std::size_t end);
+  double gather_block(std::size_t begin, std::size_t end);  ///< returns the rolling dissipation
   void size_partials();
   void finish_drift();
   void finish_interactions();
@@ -189,7 +190,7 @@ class Simulation {
 
   // Per-block partial results (fixed blocks, so reductions do not depend on the thread count).
   struct Partials {
-    std::vector<double> kick, drift_max, bond_released, bond_damped, contact, tool;
+    std::vector<double> kick, drift_max, bond_released, bond_damped, contact, tool, rolling;
     std::vector<std::int64_t> first_bad, n_broken;
   } part_;
   std::vector<std::uint8_t> broke_;

@@ -10,7 +10,8 @@
 //   overlap            double  m    δn of the last step (≤ 0: not touching)
 //   normal_force       double  N    fn of the last step
 //   force              Vec3    N    on i (on j: −force)
-//   torque_i, torque_j Vec3    N·m  about each centre
+//   torque_i, torque_j Vec3    N·m  of the force about each centre (arm × force)
+//   rolling            double  N    μr fn, the rolling capacity per metre of arm (last step)
 //   energy             double  J    stored: 8/15 E* √R* δ^(5/2) + ½ St |δt|²
 //
 // Particle–tool pairs (ToolContactStore), index = tool contact id, sorted by (tool, particle):
@@ -20,7 +21,8 @@
 //   overlap            double  m
 //   normal_force       double  N
 //   force              Vec3    N    on the particle (on the tool: −force)
-//   torque             Vec3    N·m  on the particle, about its centre
+//   torque             Vec3    N·m  of the force on the particle, about its centre
+//   rolling            double  N    μr fn, as for particle pairs
 //   point              Vec3    m    contact point (middle of the overlap)
 //   energy             double  J    stored, as for particle pairs
 #pragma once
@@ -43,6 +45,7 @@ struct ContactStore {
   std::vector<base::Vec3> force;
   std::vector<base::Vec3> torque_i;
   std::vector<base::Vec3> torque_j;
+  std::vector<double> rolling;
   std::vector<double> energy;
 
   std::size_t size() const { return i.size(); }
@@ -50,11 +53,12 @@ struct ContactStore {
   void reserve(std::size_t n) {
     i.reserve(n), j.reserve(n), bond.reserve(n), tangential_spring.reserve(n), overlap.reserve(n);
     normal_force.reserve(n), force.reserve(n), torque_i.reserve(n), torque_j.reserve(n);
-    energy.reserve(n);
+    rolling.reserve(n), energy.reserve(n);
   }
   void clear() {
     i.clear(), j.clear(), bond.clear(), tangential_spring.clear(), overlap.clear();
-    normal_force.clear(), force.clear(), torque_i.clear(), torque_j.clear(), energy.clear();
+    normal_force.clear(), force.clear(), torque_i.clear(), torque_j.clear(), rolling.clear();
+    energy.clear();
   }
   /// Appends a row that carries row k of `from`'s history and last loads.
   void push_copy(const ContactStore& from, std::size_t k, std::int32_t bond_id) {
@@ -62,14 +66,15 @@ struct ContactStore {
     tangential_spring.push_back(from.tangential_spring[k]), overlap.push_back(from.overlap[k]);
     normal_force.push_back(from.normal_force[k]), force.push_back(from.force[k]);
     torque_i.push_back(from.torque_i[k]), torque_j.push_back(from.torque_j[k]);
-    energy.push_back(from.energy[k]);
+    rolling.push_back(from.rolling[k]), energy.push_back(from.energy[k]);
   }
   /// Appends a fresh row.
   void push_new(std::uint32_t a, std::uint32_t b, std::int32_t bond_id) {
     const base::Vec3 zero = base::Vec3::Zero();
     i.push_back(a), j.push_back(b), bond.push_back(bond_id), tangential_spring.push_back(zero);
     overlap.push_back(0.0), normal_force.push_back(0.0), force.push_back(zero);
-    torque_i.push_back(zero), torque_j.push_back(zero), energy.push_back(0.0);
+    torque_i.push_back(zero), torque_j.push_back(zero), rolling.push_back(0.0);
+    energy.push_back(0.0);
   }
 };
 
@@ -81,6 +86,7 @@ struct ToolContactStore {
   std::vector<double> normal_force;
   std::vector<base::Vec3> force;
   std::vector<base::Vec3> torque;
+  std::vector<double> rolling;
   std::vector<base::Vec3> point;
   std::vector<double> energy;
 
@@ -88,25 +94,27 @@ struct ToolContactStore {
 
   void reserve(std::size_t n) {
     tool.reserve(n), particle.reserve(n), tangential_spring.reserve(n), overlap.reserve(n);
-    normal_force.reserve(n), force.reserve(n), torque.reserve(n), point.reserve(n);
-    energy.reserve(n);
+    normal_force.reserve(n), force.reserve(n), torque.reserve(n), rolling.reserve(n);
+    point.reserve(n), energy.reserve(n);
   }
   void clear() {
     tool.clear(), particle.clear(), tangential_spring.clear(), overlap.clear();
-    normal_force.clear(), force.clear(), torque.clear(), point.clear(), energy.clear();
+    normal_force.clear(), force.clear(), torque.clear(), rolling.clear(), point.clear();
+    energy.clear();
   }
   void push_copy(const ToolContactStore& from, std::size_t k) {
     tool.push_back(from.tool[k]), particle.push_back(from.particle[k]);
     tangential_spring.push_back(from.tangential_spring[k]), overlap.push_back(from.overlap[k]);
     normal_force.push_back(from.normal_force[k]), force.push_back(from.force[k]);
-    torque.push_back(from.torque[k]), point.push_back(from.point[k]);
-    energy.push_back(from.energy[k]);
+    torque.push_back(from.torque[k]), rolling.push_back(from.rolling[k]);
+    point.push_back(from.point[k]), energy.push_back(from.energy[k]);
   }
   void push_new(std::uint16_t t, std::uint32_t p) {
     const base::Vec3 zero = base::Vec3::Zero();
     tool.push_back(t), particle.push_back(p), tangential_spring.push_back(zero);
     overlap.push_back(0.0), normal_force.push_back(0.0), force.push_back(zero);
-    torque.push_back(zero), point.push_back(zero), energy.push_back(0.0);
+    torque.push_back(zero), rolling.push_back(0.0), point.push_back(zero);
+    energy.push_back(0.0);
   }
 };
 

@@ -85,8 +85,10 @@ TEST_CASE("The blade scene presses the built-in specimen against its plate", "[s
   CHECK(plate.back() < 0);
   CHECK(t.at("energy.tool_work").back() > 0);
   STALK_CHECK_REL(t.at("tool.blade.position.y").back(), 5.02e-3 - 1.0 * t.at("time").back(), 1e-9);
-  // The energy balance closes up to the integration error of velocity Verlet, which this
-  // violent contact (1 m/s) makes visible at the default step: it must shrink with the step.
+  // The energy balance closes up to the integration error of velocity Verlet, even in this
+  // violent contact (1 m/s), at the default step and at a quarter of it (6.8e-7 and 5.3e-7 of
+  // the tools' work when written; while rolling friction chattered, theory §12, it was up to
+  // 0.1 and fell with the step).
   const auto balance_error = [](const Table& r) {
     return std::abs(r.at("energy.balance").back() - r.at("energy.balance").front()) /
            r.at("energy.tool_work").back();
@@ -95,8 +97,8 @@ TEST_CASE("The blade scene presses the built-in specimen against its plate", "[s
   const double coarse_error = balance_error(t), fine_error = balance_error(fine);
   INFO("balance error per tool work: " << coarse_error << " at the default step, " << fine_error
                                        << " at a quarter of it");
-  CHECK(coarse_error < 0.1);
-  CHECK(fine_error < coarse_error / 4);
+  CHECK(coarse_error < 1e-5);
+  CHECK(fine_error < 1e-5);
 }
 
 }  // namespace

@@ -227,13 +227,33 @@ TEST_CASE("forces are frame invariant: rotating all vectors rotates the results"
   }
 }
 
-TEST_CASE("rolling torque opposes each body's own spin with magnitude mu_r Fn R", "[contact]") {
-  // μr = 0.1, Fn = 2 N, R = 1 mm: |τ| = 2e-4 N·m whatever the spin rate.
-  check_vec(contact::rolling_torque(0.1, 2.0, 1e-3, Vec3(0, 0, -5)), Vec3(0, 0, 2e-4), 1e-12);
-  check_vec(contact::rolling_torque(0.1, 2.0, 1e-3, Vec3(0, 300, 400)), Vec3(0, -1.2e-4, -1.6e-4),
+TEST_CASE("rolling torque opposes the spin with magnitude mu_r Fn R while the body turns",
+          "[contact]") {
+  // Capacity μr Fn R = 0.1 · 2 N · 1 mm = 2e-4 N·m; I = 1e-12 kg·m², Δt = 1e-7 s, so the
+  // torque can take at most 2e-4 · 1e-7 / 1e-12 = 20 rad/s off the spin in one step.
+  const double c = 0.1 * 2.0 * 1e-3, ii = 1e12, dt = 1e-7;
+  // Turning fast: the full capacity against the spin, whatever its rate.
+  check_vec(contact::rolling_torque(c, Vec3(0, 0, -500), Vec3::Zero(), ii, dt), Vec3(0, 0, 2e-4),
             1e-12);
-  CHECK(contact::rolling_torque(0.1, 2.0, 1e-3, Vec3::Zero()).norm() == 0.0);
-  CHECK(contact::rolling_torque(0.1, 0.0, 1e-3, Vec3(1, 0, 0)).norm() == 0.0);
+  check_vec(contact::rolling_torque(c, Vec3(0, 300, 400), Vec3::Zero(), ii, dt),
+            Vec3(0, -1.2e-4, -1.6e-4), 1e-12);
+  // Against the spin the other torques would give (ω* = (0, 0, 50) rad/s from ω = 0).
+  check_vec(contact::rolling_torque(c, Vec3::Zero(), Vec3(0, 0, 5e-4), ii, dt), Vec3(0, 0, -2e-4),
+            1e-12);
+  // Slow: exactly what stops the spin in this step, never reversing it (ω* = (0, 8, 0) rad/s).
+  const Vec3 w(0, 10, 0), other(0, -2e-5, 0);
+  const Vec3 t = contact::rolling_torque(c, w, other, ii, dt);
+  check_vec(t, Vec3(0, -8e-5, 0), 1e-12);
+  CHECK((w + dt * ii * (other + t)).norm() < 1e-12);
+  // A torque below the capacity on a body at rest is held: it stays at rest.
+  check_vec(contact::rolling_torque(c, Vec3::Zero(), Vec3(1e-4, 0, 0), ii, dt), Vec3(-1e-4, 0, 0),
+            1e-12);
+  CHECK(contact::rolling_torque(c, Vec3::Zero(), Vec3::Zero(), ii, dt).norm() == 0.0);
+  CHECK(contact::rolling_torque(0.0, Vec3(1, 0, 0), Vec3::Zero(), ii, dt).norm() == 0.0);
+  CHECK(contact::rolling_torque(c, Vec3(1, 0, 0), Vec3::Zero(), 0.0, dt).norm() == 0.0);
+  // No step (a refresh of the loads): the full capacity along the present spin.
+  check_vec(contact::rolling_torque(c, Vec3(1, 0, 0), Vec3::Zero(), ii, 0.0), Vec3(-2e-4, 0, 0),
+            1e-12);
 }
 
 TEST_CASE("Rayleigh time step of a tomato particle against a hand value", "[contact]") {

@@ -213,12 +213,14 @@ TEST_CASE("a rate study runs v, v/2 and v/4 and the elastic tube converges", "[l
   CHECK(fs::exists(out / "rate_study.md"));
 }
 
-TEST_CASE("the paper's step makes the shear test gain energy, the adaptive step does not",
+TEST_CASE("the paper's step is above the loaded bound, yet the shear test keeps its energy",
           "[verification][load]") {
   // The finding of docs/load-cases/shear.md, pinned: at 1.57e-6 s (95 % of the unloaded bonds'
-  // limit) the step is above the bound of the loaded specimen from the insert's first touch,
-  // and the bonds come to hold more energy than the insert has put in; at the adaptive step
-  // they hold less. Both to 3.2 mm of travel, where the paper's step is well past the bound.
+  // limit) the step is above the Gershgorin bound of the loaded specimen from the insert's
+  // first touch, and the run warns so; but the bound is an upper estimate, and with rolling
+  // friction resolved per step (theory §12) neither run creates energy to 3.2 mm of travel, and
+  // both give the same force there. (Further on the bound falls to a quarter of the step: at
+  // 50 mm/s the paper's step holds 1.2 times the work put in by 9.7 mm.)
   const fs::path file = fs::path(STALK_SOURCE_DIR) / "loadcases/shear.yaml";
   loadcase::LoadCase lc = loadcase::read_load_case(
       config::Document::load_file(file), material::Library(std::vector<std::filesystem::path>{}));
@@ -234,19 +236,23 @@ TEST_CASE("the paper's step makes the shear test gain energy, the adaptive step 
   CHECK(stable.warnings.empty());
   CHECK_FALSE(stable.summary["stability"]["exceeded"].get<bool>());
 
-  lc.speed = 50e-3, lc.scene.settings.time_step = 1.57e-6;
+  lc.scene.settings.time_step = 1.57e-6;
   const loadcase::RunResult paper =
       loadcase::run_load_case(lc, fresh_folder("shear-paper-step"), control);
   const double ratio_paper = paper.summary["stored_over_work_max"].get<double>();
   INFO("1.57e-6 s: max stored/work " << ratio_paper);
-  CHECK(ratio_paper > 2 * loadcase::kStoredOverWorkLimit);
-  REQUIRE_FALSE(paper.warnings.empty());
-  CHECK(paper.warnings[0].find("energy was created") != std::string::npos);
+  CHECK(ratio_paper < loadcase::kStoredOverWorkLimit);
   const nlohmann::json& stability = paper.summary["stability"];
   INFO("1.57e-6 s: " << stability.dump());
   CHECK(stability["exceeded"].get<bool>());
   CHECK(stability["max_step_over_bound"].get<double>() > 2);
-  CHECK(paper.warnings.back().find("exceeded the stability bound") != std::string::npos);
+  REQUIRE(paper.warnings.size() == 1);
+  CHECK(paper.warnings[0].find("exceeded the stability bound") != std::string::npos);
+  const double f_stable = stable.summary["derived"]["peak_force"].get<double>();
+  const double f_paper = paper.summary["derived"]["peak_force"].get<double>();
+  INFO("force at 3.2 mm: " << f_stable << " N at the automatic step, " << f_paper
+                           << " N at 1.57e-6 s");
+  STALK_CHECK_REL(f_paper, f_stable, 0.01);
 }
 
 }  // namespace

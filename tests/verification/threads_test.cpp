@@ -1,5 +1,6 @@
 // Verification 9: one thread and two threads give identical results, bit for bit — the default
 // specimen pulled apart by grips until bonds break, and (with tools) pressed by a moving tool.
+#include <algorithm>
 #include <cstring>
 
 #include "sim_support.h"
@@ -68,7 +69,9 @@ TEST_CASE("One and two threads pull the default specimen apart identically",
                       "bitwise equality of all columns", 0.0, identical ? 0.0 : 1.0);
 }
 
-void press(sim::Simulation& s) {
+/// Returns the most contacts the blade had at once (at 2 m/s it knocks particles clear, so at
+/// the end it may touch none).
+int press(sim::Simulation& s) {
   // The paper's shear insert (edge across the stalk: thickness along z after the turn)
   // descending at mid-length, the stalk lying on a fixed plane below.
   tool::Tool blade("blade", tool::make_wedge(15e-3, 30.0 * 3.14159265358979 / 180, 40e-3, 12e-3), 3,
@@ -79,15 +82,20 @@ void press(sim::Simulation& s) {
                    Eigen::Quaterniond(Eigen::AngleAxisd(-1.5707963267948966, Vec3::UnitX())));
   s.add_tool(std::move(blade));
   s.add_tool(std::move(floor));
-  s.run(2500);
+  int most = 0;
+  for (int k = 0; k < 2500; ++k) {
+    s.step();
+    most = std::max(most, static_cast<int>(s.tools()[0].sensor().n_contacts));
+  }
+  return most;
 }
 
 TEST_CASE("One and two threads press the default specimen with the blade identically",
           "[verification][threads]") {
   auto one = default_specimen(1);
   auto two = default_specimen(2);
-  press(one), press(two);
-  REQUIRE(one.tools()[0].sensor().n_contacts > 0);
+  REQUIRE(press(one) > 0);
+  press(two);
   REQUIRE(one.n_broken_bonds() > 0);
   CHECK(one.tools()[0].sensor().force == two.tools()[0].sensor().force);
   CHECK(one.tools()[1].sensor().torque == two.tools()[1].sensor().torque);

@@ -160,6 +160,55 @@ TEST_CASE("A rolling sphere decelerates as the type-A rolling torque predicts",
         1e-3 * v0);
 }
 
+/// A sphere seated at rest on a floor under gravity tilted by θ (an incline of angle θ), with
+/// rolling friction μr and enough sliding friction to roll without slip.
+sim::Simulation sphere_on_incline(double theta, double mu_r, double g) {
+  const double m = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
+  const double e_star = effective_modulus(kG, kNu, 7.9e10, 0.3);
+  const double n = m * g * std::cos(theta);
+  const double rest = std::pow(3 * n / (4 * e_star * std::sqrt(kR)), 2.0 / 3.0);
+  return sphere_on_floor(0, 0, 0.5, 0.3, mu_r, 2e-7, tool::make_plane(), Vec3::Zero(),
+                         {g * std::sin(theta), 0, -g * std::cos(theta)}, kR - rest);
+}
+
+TEST_CASE("Rolling friction holds a sphere on an incline below its angle and not above",
+          "[verification][rolling]") {
+  // Type A on an incline: the sphere stays where tan θ ≤ μr; above, it rolls down at
+  // a = 5/7 g (sin θ − μr cos θ) (m a = m g sin θ − F, I a/R = F R − μr m g cos θ R).
+  const double mu_r = 0.05, g = 9.81;
+  const double free_rolling = 5.0 / 7.0 * g;  // per unit sin θ, with no rolling friction
+  {
+    const double theta = std::atan(0.5 * mu_r);
+    auto sim = sphere_on_incline(theta, mu_r, g);
+    sim.run(20000);  // the seating settles
+    const double t0 = sim.time(), x0 = sim.particles().position[0].x();
+    double spin = 0;
+    for (int k = 0; k < 100000; ++k) {
+      sim.step();
+      spin = std::max(spin, sim.motion().angular_velocity[0].norm());
+    }
+    const double t = sim.time() - t0;
+    const double moved = std::abs(sim.particles().position[0].x() - x0);
+    const double would_roll = 0.5 * free_rolling * std::sin(theta) * t * t;
+    record_verification("4 rolling", "held on an incline, tan θ = μr/2: travel", "0 (of ½ a₀ t²)",
+                        1e-3, moved / would_roll);
+    // Held, the spin stays zero; a torque taken explicitly would flip it by μr m g cos θ R Δt/I
+    // = 2.4e-4 rad/s every step.
+    CHECK(spin < 1e-9);
+  }
+  {
+    const double theta = std::atan(2 * mu_r);
+    auto sim = sphere_on_incline(theta, mu_r, g);
+    sim.run(20000);
+    const double t0 = sim.time(), v0 = sim.motion().velocity[0].x();
+    sim.run(100000);
+    const double a = (sim.motion().velocity[0].x() - v0) / (sim.time() - t0);
+    const double expected = free_rolling * (std::sin(theta) - mu_r * std::cos(theta));
+    record_verification("4 rolling", "rolling down an incline, tan θ = 2μr",
+                        "5/7 g (sin θ − μr cos θ)", 0.01, (a - expected) / expected);
+  }
+}
+
 TEST_CASE("A sphere on a triangle-mesh plane behaves as on the analytic plane",
           "[verification][mesh]") {
   const double v = 0.1, m = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
