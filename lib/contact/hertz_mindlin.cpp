@@ -186,7 +186,7 @@ Vec3 rolling_torque(double capacity, const Vec3& spin, const Vec3& other_torque,
   const Vec3 free = spin + kick * other_torque;
   const double w = free.norm();
   if (w == 0) return Vec3::Zero();
-  const double size = kick > 0 ? std::min(capacity, w / kick) : capacity;
+  const double size = std::min(capacity, w / kick);  // no step (kick 0): w/0 = ∞, the capacity
   return -(size / w) * free;
 }
 

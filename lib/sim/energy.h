@@ -13,7 +13,8 @@
 //                    trapezoidal in the loads
 //   grip_work        the same for the drive of each grip, reaction summed over its particles
 //   dissipated_contact   per contact: work of the relative motion on it minus the change of
-//                        its stored energy (dashpots and Coulomb slip)
+//                        its stored energy (dashpots and Coulomb slip); per particle: the
+//                        work of its rolling torque over the step (docs/theory.md §16)
 //   dissipated_damping   local damping, α Σ |F_c| |v_c| Δt per half step
 //   dissipated_bond_damping  bond dashpots, −F_d · v Δt
 //   broken_bonds     the strain energy a bond held when it broke

@@ -42,6 +42,13 @@ sim::Simulation sphere_on_floor(double v, double vt, double friction, double res
   return sim;
 }
 
+/// The Hertz overlap of a sphere of the test material pressed on the steel floor by `load`:
+/// (3 F / (4 E* √R))^(2/3), where it rests.
+double seated_overlap(double load) {
+  const double e_star = effective_modulus(kG, kNu, 7.9e10, 0.3);
+  return std::pow(3 * load / (4 * e_star * std::sqrt(kR)), 2.0 / 3.0);
+}
+
 struct Hertz {
   double duration, peak;
 };
@@ -142,10 +149,8 @@ TEST_CASE("A rolling sphere decelerates as the type-A rolling torque predicts",
           "[verification][rolling]") {
   const double mu_r = 0.05, g = 9.81, v0 = 0.05;
   const double m = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
-  const double e_star = effective_modulus(kG, kNu, 7.9e10, 0.3);
-  const double rest = std::pow(3 * m * g / (4 * e_star * std::sqrt(kR)), 2.0 / 3.0);
   auto sim = sphere_on_floor(0, v0, 0.5, 0.3, mu_r, 2e-7, tool::make_plane(), Vec3::Zero(),
-                             {0, 0, -g}, kR - rest);
+                             {0, 0, -g}, kR - seated_overlap(m * g));
   sim.motion().angular_velocity[0] = {0, v0 / kR, 0};
   sim.refresh();
   sim.run(20000);  // let the seating settle
@@ -164,11 +169,9 @@ TEST_CASE("A rolling sphere decelerates as the type-A rolling torque predicts",
 /// rolling friction μr and enough sliding friction to roll without slip.
 sim::Simulation sphere_on_incline(double theta, double mu_r, double g) {
   const double m = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
-  const double e_star = effective_modulus(kG, kNu, 7.9e10, 0.3);
-  const double n = m * g * std::cos(theta);
-  const double rest = std::pow(3 * n / (4 * e_star * std::sqrt(kR)), 2.0 / 3.0);
   return sphere_on_floor(0, 0, 0.5, 0.3, mu_r, 2e-7, tool::make_plane(), Vec3::Zero(),
-                         {g * std::sin(theta), 0, -g * std::cos(theta)}, kR - rest);
+                         {g * std::sin(theta), 0, -g * std::cos(theta)},
+                         kR - seated_overlap(m * g * std::cos(theta)));
 }
 
 TEST_CASE("Rolling friction holds a sphere on an incline below its angle and not above",
@@ -242,10 +245,8 @@ TEST_CASE("A tool's sensor reads the force and torque of a resting sphere",
   // A sphere resting under gravity on a plane, 3 mm off the plane's origin along x: the plane
   // carries its weight, and the torque about the origin is the weight times the offset.
   const double g = 9.81, offset = 3e-3, m = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
-  const double e_star = effective_modulus(kG, kNu, 7.9e10, 0.3);
-  const double rest = std::pow(3 * m * g / (4 * e_star * std::sqrt(kR)), 2.0 / 3.0);
   auto sim = sphere_on_floor(0, 0, 0.5, 0.3, 0.0, 2e-7, tool::make_plane(), {offset, 0, 0},
-                             {0, 0, -g}, kR - rest);
+                             {0, 0, -g}, kR - seated_overlap(m * g));
   sim.run(50000);
   const tool::ToolSensor& s = sim.tools()[0].sensor();
   STALK_CHECK_REL(s.force.z(), -m * g, 1e-6);
@@ -312,8 +313,7 @@ TEST_CASE("Damped sliding impacts at a coarse step balance their energy once apa
           "[verification][conservation]") {
   // One contact at a time, resolved by ten steps only, with EDEM damping and Coulomb slip:
   // what it stores, does and dissipates adds up to the impact's energy, on a tool and between
-  // spheres alike (the large errors of a collapsing specimen, docs/validation.md, are not
-  // those of one contact's account).
+  // spheres alike.
   record_verification("7 conservation", "energy balance of a coarse damped impact on a wall",
                       "E(0), all dissipation counted", 2e-3, coarse_impact_balance(true));
   record_verification("7 conservation", "energy balance of a coarse damped sphere impact",
