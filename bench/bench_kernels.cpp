@@ -1,6 +1,6 @@
 // Micro-benchmarks of the laws on their own: one Hertz–Mindlin contact step and one parallel
-// bond update, scalar and in lanes, on prepared inputs (so the figures exclude gathers from the
-// stores).
+// bond update, each scalar and in lanes, on prepared inputs (so the figures exclude gathers from
+// the stores).
 #include <random>
 #include <vector>
 
@@ -9,6 +9,7 @@
 #include "bond/parallel_bond.h"
 #include "bond/parallel_bond_lanes.h"
 #include "contact/hertz_mindlin.h"
+#include "contact/hertz_mindlin_lanes.h"
 
 namespace {
 
@@ -40,6 +41,34 @@ void BM_HertzMindlinContact(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
 }
 BENCHMARK(BM_HertzMindlinContact);
+
+// Touching particle pairs in lanes of kContactLanes, loaded once: the vectorized contact kernel
+// alone (kinematics, the law, loads, energy and dissipation of each row).
+void BM_HertzMindlinLanes(benchmark::State& state) {
+  const auto pair = stalk::contact::make_pair(1.1e8, 0.2, 7.9e10, 0.3, 0.3, 0.5, 0.1);
+  constexpr int n = stalk::contact::kContactLanes;
+  const auto velocities = random_vectors(n, 0.1, 1), spins = random_vectors(n, 10.0, 2);
+  const auto offsets = random_vectors(n, 1e-5, 3);
+  stalk::contact::ContactLanes lanes;
+  using Lanes = stalk::contact::ContactLanes;
+  for (int l = 0; l < n; ++l) {
+    Lanes::set_row(lanes.d, l, Vec3(1.49e-3, 0, 0) + offsets[l]);
+    lanes.ri[l] = lanes.rj[l] = 0.75e-3;
+    Lanes::set_row(lanes.vi, l, velocities[l]), Lanes::set_row(lanes.vj, l, Vec3::Zero());
+    Lanes::set_row(lanes.wi, l, spins[l]), Lanes::set_row(lanes.wj, l, -spins[l]);
+    lanes.r_star[l] = 0.375e-3, lanes.m_star[l] = 1.77e-6;
+    lanes.load_pair(l, pair);
+    Lanes::set_row(lanes.spring, l, Vec3::Zero()), Lanes::set_row(lanes.old_force, l, Vec3::Zero());
+    lanes.old_energy[l] = 0.0;
+  }
+  for (auto _ : state) {
+    stalk::contact::update_contact_lanes(lanes, n, 1e-6, 1e-6);
+    benchmark::DoNotOptimize(lanes.force);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+}
+BENCHMARK(BM_HertzMindlinLanes);
 
 void BM_ParallelBondUpdate(benchmark::State& state) {
   const stalk::bond::BondParameters p{1.0611e-3, 1.0367e10, 7.5859e9, 24e6, 20e6, 0.0};

@@ -28,8 +28,13 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(stalk_lib PUBLIC STALK_HAVE_MPI=1)
 endif()
 vtk_module_autoinit(TARGETS stalk_lib MODULES ${VTK_LIBRARIES})
-# The bond lanes' sqrt must vectorize (errno is never read by the library), and their SIMD and
-# baseline clones must round alike (no fused multiply–adds in one and not the other).
+# The bond and contact lanes' sqrt must vectorize (errno is never read by the library), and their
+# SIMD and baseline clones must round alike (no fused multiply–adds in one and not the other).
+# The contact lanes' selects become blends only where comparisons may not trap (no floating-point
+# trap is ever enabled); none of the three options changes a rounded result.
+set(lane_options "-fno-math-errno;-ffp-contract=off")
 set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/bond/parallel_bond_lanes.cpp"
-                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")
+                            PROPERTIES COMPILE_OPTIONS "${lane_options}")
+set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/contact/hertz_mindlin_lanes.cpp"
+                            PROPERTIES COMPILE_OPTIONS "${lane_options};-fno-trapping-math")
 add_library(stalk::lib ALIAS stalk_lib)

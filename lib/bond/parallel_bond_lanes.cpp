@@ -1,6 +1,6 @@
 // The lanes of parallel_bond_lanes.h. update_lanes is one loop body over the lanes in plain
 // arithmetic (no branches, no calls but sqrt), compiled twice by target_clones on x86-64 with
-// GCC: for x86-64-v3 (AVX2: four lanes per register) and for the baseline (SSE2: two), the one
+// GCC (base/lane_clones.h): for x86-64-v3 (AVX2: four lanes per register) and for the baseline (SSE2: two), the one
 // the processor supports chosen when the program loads; elsewhere once, for the target. The
 // file is built with -fno-math-errno, so that sqrt vectorizes, and -ffp-contract=off, so that
 // no clone fuses a multiply–add the other does not (sqrt and division are correctly rounded in
@@ -9,11 +9,7 @@
 
 #include <numbers>
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define STALK_LANE_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define STALK_LANE_CLONES
-#endif
+#include "base/lane_clones.h"
 
 namespace stalk::bond {
 
@@ -41,6 +37,19 @@ namespace {
 // at(l): a run of consecutive bonds (the usual chunk: no bond broken) makes each copy a
 // strided loop the compiler vectorizes.
 template <class At>
+void load_bodies_with(BondLanes& b, int n, At at, const BondColumns& c) {
+  for (int l = 0; l < n; ++l) {
+    const std::size_t r = at(l), i = c.i[r], j = c.j[r];
+    b.ri[l] = c.radius[i], b.rj[l] = c.radius[j];
+    for (int d = 0; d < 3; ++d) {
+      b.xi[d][l] = c.position[i][d], b.xj[d][l] = c.position[j][d];
+      b.vi[d][l] = c.velocity[i][d], b.vj[d][l] = c.velocity[j][d];
+      b.wi[d][l] = c.angular_velocity[i][d], b.wj[d][l] = c.angular_velocity[j][d];
+    }
+  }
+}
+
+template <class At>
 void load_with(BondLanes& b, int n, At at, const BondColumns& c) {
   const BondConstants& k = *c.constants;
   for (int l = 0; l < n; ++l) {
@@ -57,15 +66,7 @@ void load_with(BondLanes& b, int n, At at, const BondColumns& c) {
       b.fs[d][l] = c.shear_force[r][d], b.mb[d][l] = c.bending_moment[r][d];
       b.previous_normal[d][l] = c.previous_normal[r][d];
     }
-  for (int l = 0; l < n; ++l) {
-    const std::size_t r = at(l), i = c.i[r], j = c.j[r];
-    b.ri[l] = c.radius[i], b.rj[l] = c.radius[j];
-    for (int d = 0; d < 3; ++d) {
-      b.xi[d][l] = c.position[i][d], b.xj[d][l] = c.position[j][d];
-      b.vi[d][l] = c.velocity[i][d], b.vj[d][l] = c.velocity[j][d];
-      b.wi[d][l] = c.angular_velocity[i][d], b.wj[d][l] = c.angular_velocity[j][d];
-    }
-  }
+  load_bodies_with(b, n, at, c);
 }
 
 template <class At>
@@ -101,17 +102,52 @@ STALK_LANE_CLONES void load_rows(BondLanes& b, int n, const std::uint32_t* row,
   with_rows(n, row, [&](auto at) { load_with(b, n, at, c); });
 }
 
+STALK_LANE_CLONES bool load_bodies_rows(BondLanes& b, int n, std::size_t first,
+                                        const BondColumns& c, double dt) {
+  const auto at = [first](int l) { return first + l; };
+  load_bodies_with(b, n, at, c);
+  bool any = false;
+  for (int l = 0; l < n; ++l) {
+    // θ = ω̄ Δt as update_body forms it, so the test is needs_reference's, bit for bit.
+    const double tx = 0.5 * (b.wi[0][l] + b.wj[0][l]) * dt,
+                 ty = 0.5 * (b.wi[1][l] + b.wj[1][l]) * dt,
+                 tz = 0.5 * (b.wi[2][l] + b.wj[2][l]) * dt;
+    const Vec3& p = c.previous_normal[first + l];
+    any |= !(tx * tx + ty * ty + tz * tz < detail::kSpinSeriesLimit) ||
+           (p[0] == 0.0 && p[1] == 0.0 && p[2] == 0.0);
+  }
+  return any;
+}
+
 STALK_LANE_CLONES void store_rows(const BondLanes& b, int n, const std::uint32_t* row,
                                   const BondColumns& c) {
   with_rows(n, row, [&](auto at) { store_with(b, n, at, c); });
 }
 
-STALK_LANE_CLONES void update_lanes(BondLanes& b, int n, double dt) {
+namespace {
+
+// Where lane l's state, constants and outputs live: component d of a vector field at
+// p[d·kD + l·kL] (the lanes' own arrays: kD = kLanes, kL = 1; a store's Vec3 rows from the
+// chunk's first bond: kD = 1, kL = 3), a scalar field at p[l].
+struct LaneFields {
+  const double *fn, *mt, *fs, *mb, *previous;
+  const double *kn, *ks, *kt, *kb, *inv_area, *inv_radius, *critical_normal, *critical_shear;
+  double *new_fn, *new_mt, *new_fs, *new_mb, *normal, *force_i, *torque_i, *torque_j;
+  double *tensile, *shearing;
+};
+
+template <std::size_t kD, std::size_t kL>
+[[gnu::always_inline]] inline void update_body(BondLanes& b, const LaneFields& f, int n,
+                                               double dt) {
   // Every operation in the order and grouping of parallel_bond.h (Eigen evaluates a 3-vector
   // expression component by component, and a dot product as (x x' + y y') + z z').
   const auto cross = [](double ax, double ay, double az, double bx, double by, double bz,
                         double& cx, double& cy, double& cz) {
     cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+  };
+  const auto get = [](const double* p, int d, int l) { return p[d * kD + l * kL]; };
+  const auto put = [](double* p, int l, double x, double y, double z) {
+    p[l * kL] = x, p[kD + l * kL] = y, p[2 * kD + l * kL] = z;
   };
 #pragma omp simd
   for (int l = 0; l < n; ++l) {
@@ -149,7 +185,7 @@ STALK_LANE_CLONES void update_lanes(BondLanes& b, int n, double dt) {
       cross(tx, ty, tz, cx, cy, cz, ex, ey, ez);
       x = x + sa * cx + sb * ex, y = y + sa * cy + sb * ey, z = z + sa * cz + sb * ez;
     };
-    double px = b.previous_normal[0][l], py = b.previous_normal[1][l], pz = b.previous_normal[2][l];
+    double px = get(f.previous, 0, l), py = get(f.previous, 1, l), pz = get(f.previous, 2, l);
     spin(px, py, pz);
     double cx, cy, cz;
     cross(px, py, pz, nx, ny, nz, cx, cy, cz);
@@ -162,25 +198,25 @@ STALK_LANE_CLONES void update_lanes(BondLanes& b, int n, double dt) {
       const double rn = rx * nx + ry * ny + rz * nz;
       x = rx - rn * nx, y = ry - rn * ny, z = rz - rn * nz;
     };
-    double fsx = b.fs[0][l], fsy = b.fs[1][l], fsz = b.fs[2][l];
-    double mbx = b.mb[0][l], mby = b.mb[1][l], mbz = b.mb[2][l];
+    double fsx = get(f.fs, 0, l), fsy = get(f.fs, 1, l), fsz = get(f.fs, 2, l);
+    double mbx = get(f.mb, 0, l), mby = get(f.mb, 1, l), mbz = get(f.mb, 2, l);
     spin(fsx, fsy, fsz), tilt(fsx, fsy, fsz);
     spin(mbx, mby, mbz), tilt(mbx, mby, mbz);
 
     // 2. The increments.
     const double vn = vx * nx + vy * ny + vz * nz;
     const double wn = ox * nx + oy * ny + oz * nz;
-    const double ks = b.ks[l] * dt, kb = b.kb[l] * dt;
-    const double fn = b.fn[l] + b.kn[l] * vn * dt;
-    const double mt = b.mt[l] - b.kt[l] * wn * dt;
+    const double ks = f.ks[l] * dt, kb = f.kb[l] * dt;
+    const double fn = f.fn[l] + f.kn[l] * vn * dt;
+    const double mt = f.mt[l] - f.kt[l] * wn * dt;
     fsx = fsx - ks * (vx - vn * nx), fsy = fsy - ks * (vy - vn * ny);
     fsz = fsz - ks * (vz - vn * nz);
     mbx = mbx - kb * (ox - wn * nx), mby = mby - kb * (oy - wn * ny);
     mbz = mbz - kb * (oz - wn * nz);
-    b.new_fn[l] = fn, b.new_mt[l] = mt;
-    b.new_fs[0][l] = fsx, b.new_fs[1][l] = fsy, b.new_fs[2][l] = fsz;
-    b.new_mb[0][l] = mbx, b.new_mb[1][l] = mby, b.new_mb[2][l] = mbz;
-    b.normal[0][l] = nx, b.normal[1][l] = ny, b.normal[2][l] = nz;
+    f.new_fn[l] = fn, f.new_mt[l] = mt;
+    put(f.new_fs, l, fsx, fsy, fsz);
+    put(f.new_mb, l, mbx, mby, mbz);
+    put(f.normal, l, nx, ny, nz);
 
     // 3. Loads: F_j = −fn n + Fs, F_i = −F_j, M = Mt n + Mb,
     // T_i = (x_c − x_i) × F_i + M, T_j = (x_c − x_j) × F_j − M.
@@ -190,18 +226,78 @@ STALK_LANE_CLONES void update_lanes(BondLanes& b, int n, double dt) {
     double tix, tiy, tiz, tjx, tjy, tjz;
     cross(aix, aiy, aiz, fix, fiy, fiz, tix, tiy, tiz);
     cross(ajx, ajy, ajz, fjx, fjy, fjz, tjx, tjy, tjz);
-    b.force_i[0][l] = fix, b.force_i[1][l] = fiy, b.force_i[2][l] = fiz;
-    b.torque_i[0][l] = tix + mx, b.torque_i[1][l] = tiy + my, b.torque_i[2][l] = tiz + mz;
-    b.torque_j[0][l] = tjx - mx, b.torque_j[1][l] = tjy - my, b.torque_j[2][l] = tjz - mz;
+    put(f.force_i, l, fix, fiy, fiz);
+    put(f.torque_i, l, tix + mx, tiy + my, tiz + mz);
+    put(f.torque_j, l, tjx - mx, tjy - my, tjz - mz);
 
     // 4. Failure indices: σ = (fn + 4|Mb|/R)/A, τ = (|Fs| + 2|Mt|/R)/A, over σc and τc.
     const double mb_norm = std::sqrt(mbx * mbx + mby * mby + mbz * mbz);
     const double fs_norm = std::sqrt(fsx * fsx + fsy * fsy + fsz * fsz);
-    const double tensile_stress = (fn + 4.0 * mb_norm * b.inv_radius[l]) * b.inv_area[l];
-    const double shear_stress = (fs_norm + 2.0 * std::abs(mt) * b.inv_radius[l]) * b.inv_area[l];
-    b.tensile[l] = tensile_stress / b.critical_normal_stress[l];
-    b.shearing[l] = shear_stress / b.critical_shear_stress[l];
+    const double tensile_stress = (fn + 4.0 * mb_norm * f.inv_radius[l]) * f.inv_area[l];
+    const double shear_stress = (fs_norm + 2.0 * std::abs(mt) * f.inv_radius[l]) * f.inv_area[l];
+    f.tensile[l] = tensile_stress / f.critical_normal[l];
+    f.shearing[l] = shear_stress / f.critical_shear[l];
   }
+}
+
+}  // namespace
+
+STALK_LANE_CLONES void update_lanes(BondLanes& b, int n, double dt) {
+  const LaneFields f{b.fn,
+                     b.mt,
+                     b.fs[0],
+                     b.mb[0],
+                     b.previous_normal[0],
+                     b.kn,
+                     b.ks,
+                     b.kt,
+                     b.kb,
+                     b.inv_area,
+                     b.inv_radius,
+                     b.critical_normal_stress,
+                     b.critical_shear_stress,
+                     b.new_fn,
+                     b.new_mt,
+                     b.new_fs[0],
+                     b.new_mb[0],
+                     b.normal[0],
+                     b.force_i[0],
+                     b.torque_i[0],
+                     b.torque_j[0],
+                     b.tensile,
+                     b.shearing};
+  update_body<kLanes, 1>(b, f, n, dt);
+}
+
+STALK_LANE_CLONES void update_rows(BondLanes& b, int n, std::size_t first, const BondColumns& c,
+                                   double dt) {
+  const BondConstants& k = *c.constants;
+  const auto row = [first](Vec3* v) { return v[first].data(); };
+  // In place: each lane reads its row before it writes it, and no two lanes share a row.
+  const LaneFields f{c.normal_force + first,
+                     c.twisting_moment + first,
+                     row(c.shear_force),
+                     row(c.bending_moment),
+                     row(c.previous_normal),
+                     k.normal.data() + first,
+                     k.shear.data() + first,
+                     k.twisting.data() + first,
+                     k.bending.data() + first,
+                     k.inv_area.data() + first,
+                     k.inv_radius.data() + first,
+                     k.critical_normal_stress.data() + first,
+                     k.critical_shear_stress.data() + first,
+                     c.normal_force + first,
+                     c.twisting_moment + first,
+                     row(c.shear_force),
+                     row(c.bending_moment),
+                     row(c.previous_normal),
+                     row(c.force_i),
+                     row(c.torque_i),
+                     row(c.torque_j),
+                     c.tensile_index + first,
+                     c.shear_index + first};
+  update_body<1, 3>(b, f, n, dt);
 }
 
 void update_lane_reference(BondLanes& b, int l, const BondParameters& p, double dt) {

@@ -13,6 +13,10 @@
 // update_lane_reference): a spin of θ ≥ 1e-3 in one step, whose Rodrigues coefficients need
 // sin and cos, and a bond's first update (previous normal zero: nothing to carry yet).
 //
+// A run of consecutive bonds can also be updated in place (load_bodies_rows, update_rows): the
+// same loop body then reads the state and constants from the store's columns and writes back
+// into them, skipping the copies through the lanes' arrays.
+//
 // Dashpots (ζ > 0) are not in the lanes: the step loop keeps the scalar kernel for a damped run.
 // Validity: that of parallel_bond.h.
 #pragma once
@@ -133,6 +137,14 @@ void store_rows(const BondLanes& b, int n, const std::uint32_t* row, const BondC
 
 /// Steps 1–4 for lanes [0, n), increments over dt (s).
 void update_lanes(BondLanes& b, int n, double dt);
+
+/// The step loop's usual chunk, n consecutive intact bonds from `first`, without copies: the
+/// bodies into the lanes (load_bodies_rows; true when a lane needs the scalar kernel, and then
+/// the chunk takes load_rows, update_lanes and store_rows instead), then steps 1–4 reading the
+/// state and constants from the columns and writing the state, normal, loads and indices back
+/// into them (update_rows), with update_lanes' bits.
+bool load_bodies_rows(BondLanes& b, int n, std::size_t first, const BondColumns& c, double dt);
+void update_rows(BondLanes& b, int n, std::size_t first, const BondColumns& c, double dt);
 
 inline bool needs_reference(const BondLanes& b, int l) {
   return !(b.spin2[l] < detail::kSpinSeriesLimit) ||

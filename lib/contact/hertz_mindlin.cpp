@@ -32,12 +32,6 @@ double ode_acceleration(double alpha, const OdeState& s) {
 
 }  // namespace
 
-double effective(double a, double b) {
-  if (std::isinf(a)) return b;
-  if (std::isinf(b)) return a;
-  return a * b / (a + b);
-}
-
 double damping_ratio(double restitution) {
   const double l = std::log(restitution);
   return l / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
@@ -177,17 +171,6 @@ ContactForces hertz_mindlin(const HertzMindlinPair& pair, const ContactKinematic
   out.tangential_stiffness = st;
   out.force = out.normal_force * n + ft;
   return out;
-}
-
-Vec3 rolling_torque(double capacity, const Vec3& spin, const Vec3& other_torque,
-                    double inverse_inertia, double dt) {
-  if (!(capacity > 0) || inverse_inertia == 0) return Vec3::Zero();
-  const double kick = dt * inverse_inertia;  // Δω per unit torque over the step
-  const Vec3 free = spin + kick * other_torque;
-  const double w = free.norm();
-  if (w == 0) return Vec3::Zero();
-  const double size = std::min(capacity, w / kick);  // no step (kick 0): w/0 = ∞, the capacity
-  return -(size / w) * free;
 }
 
 double rayleigh_time_step(double radius, double density, double shear_modulus,

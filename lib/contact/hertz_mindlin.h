@@ -61,6 +61,9 @@
 //   yet)
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "base/vec3.h"
 
 namespace stalk::contact {
@@ -111,7 +114,11 @@ struct ContactForces {
 };
 
 /// x with 1/x = 1/a + 1/b; an infinite argument drops out (a wall: effective(r, ∞) = r).
-double effective(double a, double b);
+inline double effective(double a, double b) {
+  if (std::isinf(a)) return b;
+  if (std::isinf(b)) return a;
+  return a * b / (a + b);
+}
 
 /// β = ln e / √(ln² e + π²) for 0 < e ≤ 1.
 double damping_ratio(double restitution);
@@ -145,8 +152,17 @@ ContactForces hertz_mindlin(const HertzMindlinPair& pair, const ContactKinematic
 /// from its rolling capacity C = Σ μr fn R over its contacts (N·m), its spin ω at the half step,
 /// the sum τ of its other torques and its inverse inertia (0, a held spin: no torque). Δt = 0
 /// gives −C ω̂. Zero when ω* = 0.
-Vec3 rolling_torque(double capacity, const Vec3& spin, const Vec3& other_torque,
-                    double inverse_inertia, double dt);
+/// Inline: the gather pass calls it once per particle and step.
+inline Vec3 rolling_torque(double capacity, const Vec3& spin, const Vec3& other_torque,
+                           double inverse_inertia, double dt) {
+  if (!(capacity > 0) || inverse_inertia == 0) return Vec3::Zero();
+  const double kick = dt * inverse_inertia;  // Δω per unit torque over the step
+  const Vec3 free = spin + kick * other_torque;
+  const double w = free.norm();
+  if (w == 0) return Vec3::Zero();
+  const double size = std::min(capacity, w / kick);  // no step (kick 0): w/0 = ∞, the capacity
+  return -(size / w) * free;
+}
 
 /// Rayleigh time step T_R = π R √(ρ/G) / (0.1631 ν + 0.8766) (s).
 double rayleigh_time_step(double radius, double density, double shear_modulus,

@@ -1,11 +1,13 @@
 // Force evaluation of the step loop: every pass writes only its own rows (bonds, contacts,
 // tool contacts) and per-block partial sums; the gather pass then adds each particle's rows in
 // ascending order. See simulation.h.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "bond/parallel_bond.h"
 #include "contact/hertz_mindlin.h"
+#include "contact/hertz_mindlin_lanes.h"
 #include "sim/blocks.h"
 #include "sim/simulation.h"
 
@@ -14,6 +16,7 @@ namespace stalk::sim {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kSideSign[2] = {1.0, -1.0};  // a pair's force on i, on j
 
 /// 8/15 E* √R* δ^(5/2) + ½ St |δt|² = 2/5 Fn,elastic δ + ½ St |δt|²: the energy a
 /// Hertz–Mindlin contact holds, from the stiffness the kernel used this step.
@@ -94,6 +97,22 @@ void Simulation::bond_block(std::size_t blk, std::size_t begin, std::size_t end)
     for (; k < end && n < bond::kLanes; ++k)
       if (bonds_.status[k] == store::BondStatus::intact) row[n++] = static_cast<std::uint32_t>(k);
     if (n == 0) break;
+    if (row[n - 1] - row[0] == static_cast<std::uint32_t>(n - 1) &&
+        !bond::load_bodies_rows(lanes, n, row[0], columns, increment_dt_)) {
+      bond::update_rows(lanes, n, row[0], columns, increment_dt_);
+      for (int l = 0; l < n; ++l) {
+        const std::size_t r = row[l];
+        const bond::FailureMode mode =
+            bond::failure_mode(bond_state_.tensile_index[r], bond_state_.shear_index[r]);
+        if (mode == bond::FailureMode::none) continue;
+        released += break_bond(r,
+                               {bond_state_.normal_force[r], bond_state_.shear_force[r],
+                                bond_state_.twisting_moment[r], bond_state_.bending_moment[r]},
+                               mode);
+        ++n_broken;
+      }
+      continue;
+    }
     bond::load_rows(lanes, n, row, columns);
     bond::update_lanes(lanes, n, increment_dt_);
     for (int l = 0; l < n; ++l)
@@ -174,57 +193,92 @@ void Simulation::damped_bond_block(std::size_t blk, std::size_t begin, std::size
 }
 
 void Simulation::contact_block(std::size_t blk, std::size_t begin, std::size_t end) {
+  // The rows are taken kContactLanes at a time: the touching ones go through the lanes
+  // (hertz_mindlin_lanes.h), the rest are cleared, and then each row's share of the dissipation
+  // is added in row order, as a row-by-row loop adds it.
+  constexpr int kLanes = contact::kContactLanes;
   const bool bonded_contact = settings_.bonded_pairs_contact;
+  contact::ContactLanes lanes;  // on the stack: the step loop does not allocate
+  std::uint32_t row[kLanes];
+  double share[kLanes];
   double dissipated = 0.0;
-  for (std::size_t k = begin; k < end; ++k) {
-    const std::uint32_t i = contacts_.i[k], j = contacts_.j[k];
-    const Vec3 d = particles_.position[i] - particles_.position[j];
-    const double ri = particles_.radius[i], rj = particles_.radius[j];
-    const double d2 = d.squaredNorm();
-    const std::int32_t bond = contacts_.bond[k];
-    const bool is_off = !bonded_contact && bond >= 0 &&
-                        bonds_.status[static_cast<std::size_t>(bond)] == store::BondStatus::intact;
-    if (is_off || !(d2 < (ri + rj) * (ri + rj)) || !(d2 > 0)) {
-      // Apart (most rows): nothing to compute; a contact that just ended is cleared, and
-      // what it held is released.
-      if (contacts_.overlap[k] > 0 || contacts_.energy[k] != 0) {
-        dissipated += contacts_.energy[k];
-        contacts_.tangential_spring[k].setZero(), contacts_.normal_force[k] = 0.0;
-        contacts_.force[k].setZero(), contacts_.torque_i[k].setZero();
-        contacts_.torque_j[k].setZero(), contacts_.rolling[k] = 0.0, contacts_.energy[k] = 0.0;
+  for (std::size_t first = begin; first < end; first += kLanes) {
+    const std::size_t last = std::min(end, first + kLanes);
+    int n = 0;
+    for (std::size_t k = first; k < last; ++k) {
+      share[k - first] = 0.0;
+      const std::uint32_t i = contacts_.i[k], j = contacts_.j[k];
+      const Vec3 d = particles_.position[i] - particles_.position[j];
+      const double ri = particles_.radius[i], rj = particles_.radius[j];
+      const double d2 = d.squaredNorm();
+      const std::int32_t bond = contacts_.bond[k];
+      const bool is_off =
+          !bonded_contact && bond >= 0 &&
+          bonds_.status[static_cast<std::size_t>(bond)] == store::BondStatus::intact;
+      if (is_off || !(d2 < (ri + rj) * (ri + rj)) || !(d2 > 0)) {
+        // Apart (most rows): nothing to compute; a contact that just ended is cleared, and
+        // what it held is released.
+        if (contacts_.overlap[k] > 0 || contacts_.energy[k] != 0) {
+          share[k - first] = contacts_.energy[k];
+          contacts_.tangential_spring[k].setZero(), contacts_.normal_force[k] = 0.0;
+          contacts_.force[k].setZero(), contacts_.torque_i[k].setZero();
+          contacts_.torque_j[k].setZero(), contacts_.rolling[k] = 0.0;
+          contacts_.energy[k] = 0.0;
+        }
+        contacts_.overlap[k] = 0.0;
+        continue;
       }
-      contacts_.overlap[k] = 0.0;
-      continue;
+      contact::ContactLanes::set_row(lanes.d, n, d);
+      lanes.ri[n] = ri, lanes.rj[n] = rj;
+      row[n++] = static_cast<std::uint32_t>(k);
     }
-    const double distance = std::sqrt(d2);
-    const double overlap = ri + rj - distance;
-    const Vec3 old_force = contacts_.force[k];
-    const double old_energy = contacts_.energy[k];
-    const Vec3 n = d / distance;
-    const Vec3 arm_i = -(ri - 0.5 * overlap) * n, arm_j = (rj - 0.5 * overlap) * n;
-    const Vec3& wi = motion_.angular_velocity[i];
-    const Vec3& wj = motion_.angular_velocity[j];
-    const Vec3 v = motion_.velocity[i] + wi.cross(arm_i) - motion_.velocity[j] - wj.cross(arm_j);
-    const auto& pair = materials_.pair(particles_.material[i], particles_.material[j]);
+    if (n > 0) {
+      load_contact_lanes(lanes, n, row);
+      contact::update_contact_lanes(lanes, n, increment_dt_, dt_);
+      store_contact_lanes(lanes, n, row);
+      for (int l = 0; l < n; ++l)
+        share[row[l] - first] = lanes.dissipated[l];
+    }
+    for (std::size_t k = first; k < last; ++k)
+      dissipated += share[k - first];
+  }
+  part_.contact[blk] = dissipated;
+}
+
+void Simulation::load_contact_lanes(contact::ContactLanes& lanes, int n,
+                                    const std::uint32_t* row) const {
+  using contact::ContactLanes;
+  for (int l = 0; l < n; ++l) {
+    const std::uint32_t k = row[l], i = contacts_.i[k], j = contacts_.j[k];
+    ContactLanes::set_row(lanes.vi, l, motion_.velocity[i]);
+    ContactLanes::set_row(lanes.vj, l, motion_.velocity[j]);
+    ContactLanes::set_row(lanes.wi, l, motion_.angular_velocity[i]);
+    ContactLanes::set_row(lanes.wj, l, motion_.angular_velocity[j]);
     const double mi = motion_.driver[i] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[i];
     const double mj = motion_.driver[j] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[j];
     // Two driven particles have no finite reduced mass: no dashpot acts between them.
     const double m_star = contact::effective(mi, mj);
-    contact::ContactKinematics kin{contact::effective(ri, rj), std::isinf(m_star) ? 0.0 : m_star,
-                                   overlap, n, v};
-    contact::ContactState state{contacts_.tangential_spring[k]};
-    const contact::ContactForces f = contact::hertz_mindlin(pair, kin, increment_dt_, state);
-    const double energy = contact_energy(f, overlap, state.tangential_spring);
-    // Work of the relative motion on the contact (trapezoidal in the force), less what it
-    // stores. The rolling torques are the particles' (gather_block).
-    dissipated += -0.5 * (old_force + f.force).dot(v) * dt_ - (energy - old_energy);
-    contacts_.tangential_spring[k] = state.tangential_spring;
-    contacts_.overlap[k] = overlap, contacts_.normal_force[k] = f.normal_force;
-    contacts_.force[k] = f.force, contacts_.torque_i[k] = arm_i.cross(f.force);
-    contacts_.torque_j[k] = arm_j.cross(-f.force);
-    contacts_.rolling[k] = pair.rolling_friction * f.normal_force, contacts_.energy[k] = energy;
+    lanes.m_star[l] = std::isinf(m_star) ? 0.0 : m_star;
+    lanes.r_star[l] = contact::effective(lanes.ri[l], lanes.rj[l]);
+    lanes.load_pair(l, materials_.pair(particles_.material[i], particles_.material[j]));
+    ContactLanes::set_row(lanes.spring, l, contacts_.tangential_spring[k]);
+    ContactLanes::set_row(lanes.old_force, l, contacts_.force[k]);
+    lanes.old_energy[l] = contacts_.energy[k];
   }
-  part_.contact[blk] = dissipated;
+}
+
+void Simulation::store_contact_lanes(const contact::ContactLanes& lanes, int n,
+                                     const std::uint32_t* row) {
+  using contact::ContactLanes;
+  for (int l = 0; l < n; ++l) {
+    const std::uint32_t k = row[l];
+    contacts_.tangential_spring[k] = ContactLanes::row(lanes.spring, l);
+    contacts_.overlap[k] = lanes.overlap[l], contacts_.normal_force[k] = lanes.normal_force[l];
+    contacts_.force[k] = ContactLanes::row(lanes.force, l);
+    contacts_.torque_i[k] = ContactLanes::row(lanes.torque_i, l);
+    contacts_.torque_j[k] = ContactLanes::row(lanes.torque_j, l);
+    contacts_.rolling[k] = lanes.rolling[l], contacts_.energy[k] = lanes.energy[l];
+  }
 }
 
 void Simulation::tool_contact_block(std::size_t blk, std::size_t begin, std::size_t end) {
@@ -269,6 +323,10 @@ void Simulation::tool_contact_block(std::size_t blk, std::size_t begin, std::siz
 }
 
 double Simulation::gather_block(std::size_t begin, std::size_t end) {
+  // The side of an entry picks a sign and a torque column rather than a branch (its pattern
+  // changes from particle to particle): f + (−1)·F is f − F, bit for bit.
+  const Vec3* bond_torque[2] = {bond_state_.torque_i.data(), bond_state_.torque_j.data()};
+  const Vec3* contact_torque[2] = {contacts_.torque_i.data(), contacts_.torque_j.data()};
   double rolled = 0.0;
   for (std::size_t p = begin; p < end; ++p) {
     const bool driven = motion_.driver[p] >= 0;
@@ -278,18 +336,12 @@ double Simulation::gather_block(std::size_t begin, std::size_t end) {
     double capacity = 0.0;  // Σ μr fn R of the rolling torques, all along the particle's spin
     const double r = particles_.radius[p];
     for (std::uint32_t e = bond_offset_[p]; e < bond_offset_[p + 1]; ++e) {
-      const std::uint32_t k = bond_entry_[e] >> 1;
-      if (bond_entry_[e] & 1U)
-        f -= bond_state_.force_i[k], t += bond_state_.torque_j[k];
-      else
-        f += bond_state_.force_i[k], t += bond_state_.torque_i[k];
+      const std::uint32_t k = bond_entry_[e] >> 1, side = bond_entry_[e] & 1U;
+      f += kSideSign[side] * bond_state_.force_i[k], t += bond_torque[side][k];
     }
     for (std::uint32_t e = contact_offset_[p]; e < contact_offset_[p + 1]; ++e) {
-      const std::uint32_t k = contact_entry_[e] >> 1;
-      if (contact_entry_[e] & 1U)
-        f -= contacts_.force[k], t += contacts_.torque_j[k];
-      else
-        f += contacts_.force[k], t += contacts_.torque_i[k];
+      const std::uint32_t k = contact_entry_[e] >> 1, side = contact_entry_[e] & 1U;
+      f += kSideSign[side] * contacts_.force[k], t += contact_torque[side][k];
       if (const double c = contacts_.rolling[k]; c > 0)
         capacity += c * (r - 0.5 * contacts_.overlap[k]);
     }

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "bond/parallel_bond_lanes.h"
+#include "contact/hertz_mindlin_lanes.h"
 #include "neighbor/verlet_list.h"
 #include "sim/energy.h"
 #include "sim/material_table.h"
@@ -136,6 +137,10 @@ class Simulation {
   /// springs held, J.
   double break_bond(std::size_t k, const bond::BondState& s, bond::FailureMode mode);
   void contact_block(std::size_t block, std::size_t begin, std::size_t end);
+  /// The lanes' gathers of the touching rows row[0..n) (their d and radii already loaded), and
+  /// the write-back of their outputs.
+  void load_contact_lanes(contact::ContactLanes& lanes, int n, const std::uint32_t* row) const;
+  void store_contact_lanes(const contact::ContactLanes& lanes, int n, const std::uint32_t* row);
   void tool_contact_block(std::size_t block, std::size_t begin, std::size_t end);
   double gather_block(std::size_t begin, std::size_t end);  ///< returns the rolling dissipation
   void size_partials();

@@ -267,3 +267,88 @@ TEST_CASE("load_rows and store_rows carry a block's intact bonds through the lan
   INFO("worst relative deviation of a row: " << worst);
   CHECK(worst == 0.0);
 }
+
+TEST_CASE("a run of intact bonds updated in place gives the lanes' bits", "[bond][lanes]") {
+  // update_rows reads and writes the columns themselves; it must leave them exactly as
+  // load_rows, update_lanes and store_rows do, and load_bodies_rows must send a run that holds
+  // a first update or a large spin to that path instead.
+  constexpr double dt = 1e-6;
+  constexpr int n = bond::kLanes;
+  auto cases = random_cases(n, 13);
+  const store::BondStore bonds = store_of(n);
+  const bond::BondConstants constants(bonds);
+  struct Columns {
+    std::vector<std::uint32_t> pi, pj;
+    std::vector<Vec3> x, v, w;
+    std::vector<double> r, fn, mt, tensile, shear;
+    std::vector<Vec3> fs, mb, previous, force_i, torque_i, torque_j;
+    bond::BondColumns view(const bond::BondConstants& k) {
+      return {pi.data(),
+              pj.data(),
+              x.data(),
+              v.data(),
+              w.data(),
+              r.data(),
+              &k,
+              fn.data(),
+              fs.data(),
+              mt.data(),
+              mb.data(),
+              previous.data(),
+              force_i.data(),
+              torque_i.data(),
+              torque_j.data(),
+              tensile.data(),
+              shear.data()};
+    }
+  };
+  const auto columns_of = [&](const std::vector<Case>& cs) {
+    Columns c;
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      c.pi.push_back(static_cast<std::uint32_t>(2 * k));
+      c.pj.push_back(static_cast<std::uint32_t>(2 * k + 1));
+      for (const BodyMotion* b : {&cs[k].i, &cs[k].j})
+        c.x.push_back(b->position), c.v.push_back(b->velocity), c.w.push_back(b->angular_velocity),
+            c.r.push_back(b->radius);
+      c.fn.push_back(cs[k].state.normal_force), c.mt.push_back(cs[k].state.twisting_moment);
+      c.fs.push_back(cs[k].state.shear_force), c.mb.push_back(cs[k].state.bending_moment);
+      c.previous.push_back(cs[k].previous);
+    }
+    const Vec3 untouched(-7.0, -7.0, -7.0);
+    c.tensile.assign(cs.size(), -1.0), c.shear.assign(cs.size(), -1.0);
+    c.force_i.assign(cs.size(), untouched), c.torque_i = c.force_i, c.torque_j = c.force_i;
+    return c;
+  };
+  std::uint32_t row[n];
+  for (int l = 0; l < n; ++l)
+    row[l] = static_cast<std::uint32_t>(l);
+
+  Columns buffered = columns_of(cases), in_place = columns_of(cases);
+  BondLanes a, b;
+  bond::load_rows(a, n, row, buffered.view(constants));
+  bond::update_lanes(a, n, dt);
+  bond::store_rows(a, n, row, buffered.view(constants));
+  REQUIRE_FALSE(bond::load_bodies_rows(b, n, 0, in_place.view(constants), dt));
+  bond::update_rows(b, n, 0, in_place.view(constants), dt);
+  CHECK(in_place.fn == buffered.fn);
+  CHECK(in_place.mt == buffered.mt);
+  CHECK(in_place.fs == buffered.fs);
+  CHECK(in_place.mb == buffered.mb);
+  CHECK(in_place.previous == buffered.previous);
+  CHECK(in_place.force_i == buffered.force_i);
+  CHECK(in_place.torque_i == buffered.torque_i);
+  CHECK(in_place.torque_j == buffered.torque_j);
+  CHECK(in_place.tensile == buffered.tensile);
+  CHECK(in_place.shear == buffered.shear);
+
+  // One lane of the run that the scalar kernel must take, at either end.
+  auto formed = cases;
+  formed[0].previous = Vec3::Zero(), formed[0].state = {};
+  Columns c1 = columns_of(formed);
+  CHECK(bond::load_bodies_rows(b, n, 0, c1.view(constants), dt));
+  auto spun = cases;
+  spun[n - 1].i.angular_velocity = Vec3(1500.0, -800.0, 600.0);
+  spun[n - 1].j.angular_velocity = Vec3(1500.0, -800.0, 700.0);
+  Columns c2 = columns_of(spun);
+  CHECK(bond::load_bodies_rows(b, n, 0, c2.view(constants), dt));
+}
