@@ -166,15 +166,15 @@ void Simulation::step() {
     // 4: interactions, ...
     interaction_blocks();
 #pragma omp barrier
-#pragma omp single
-    finish_interactions();
-    // ... then the sum on each particle fused with the second half kick (5).
+    // ... then the sum on each particle fused with the second half kick (5); the interactions'
+    // partial sums and break events are collected after the region (nothing here reads them).
     for_blocks(particles_.size(), [&](std::size_t blk, std::size_t begin, std::size_t end) {
       part_.rolling[blk] = gather_block(begin, end);
       part_.kick[blk] = kick_block(begin, end);
     });
   });
   if (failure) std::rethrow_exception(failure);
+  finish_interactions();
   for (std::size_t b = 0; b < n_blocks(particles_.size()); ++b) {
     accumulated_.dissipated_contact += part_.rolling[b];
     if (settings_.local_damping > 0) accumulated_.dissipated_damping += part_.kick[b];
