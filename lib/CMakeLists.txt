@@ -28,13 +28,15 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(stalk_lib PUBLIC STALK_HAVE_MPI=1)
 endif()
 vtk_module_autoinit(TARGETS stalk_lib MODULES ${VTK_LIBRARIES})
-# The bond and contact lanes' sqrt must vectorize (errno is never read by the library), and their
-# SIMD and baseline clones must round alike (no fused multiply–adds in one and not the other).
-# The contact lanes' selects become blends only where comparisons may not trap (no floating-point
-# trap is ever enabled); none of the three options changes a rounded result.
-set(lane_options "-fno-math-errno;-ffp-contract=off")
+# No multiply–add is fused anywhere (the option is public, so the tests' reference code is built
+# the same way): the lanes' SIMD clones, their baseline clones and the scalar kernels they must
+# reproduce then round alike on any processor, x86-64 or not.
+target_compile_options(stalk_lib PUBLIC -ffp-contract=off)
+# The lanes' sqrt must vectorize (errno is never read by the library), and the contact lanes'
+# selects become blends only where a comparison may not trap (no floating-point trap is ever
+# enabled). Neither option changes a rounded result.
 set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/bond/parallel_bond_lanes.cpp"
-                            PROPERTIES COMPILE_OPTIONS "${lane_options}")
+                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/contact/hertz_mindlin_lanes.cpp"
-                            PROPERTIES COMPILE_OPTIONS "${lane_options};-fno-trapping-math")
+                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 add_library(stalk::lib ALIAS stalk_lib)

@@ -1,10 +1,11 @@
-// The lanes of parallel_bond_lanes.h. update_lanes is one loop body over the lanes in plain
-// arithmetic (no branches, no calls but sqrt), compiled twice by target_clones on x86-64 with
-// GCC (base/lane_clones.h): for x86-64-v3 (AVX2: four lanes per register) and for the baseline (SSE2: two), the one
-// the processor supports chosen when the program loads; elsewhere once, for the target. The
-// file is built with -fno-math-errno, so that sqrt vectorizes, and -ffp-contract=off, so that
-// no clone fuses a multiply–add the other does not (sqrt and division are correctly rounded in
-// both): every clone gives the same bits.
+// The lanes of parallel_bond_lanes.h. Their one loop body, update_body, is plain arithmetic (no
+// branches, no calls but sqrt); update_lanes runs it on the lanes' own arrays and update_rows on
+// the store's columns in place. Both are compiled twice by target_clones on x86-64 with GCC
+// (base/lane_clones.h): for x86-64-v3 (AVX2: four lanes per register) and for the baseline
+// (SSE2: two), the one the processor supports chosen when the program loads; elsewhere once,
+// for the target. The file is built with -fno-math-errno, so that sqrt vectorizes, and the
+// library with -ffp-contract=off, so that no clone fuses a multiply–add the other does not
+// (sqrt and division are correctly rounded in both): every clone gives the same bits.
 #include "bond/parallel_bond_lanes.h"
 
 #include <numbers>

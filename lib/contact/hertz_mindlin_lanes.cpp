@@ -1,7 +1,7 @@
 // The lanes of hertz_mindlin_lanes.h: one loop body in plain arithmetic (selects, no branches,
 // no calls but sqrt), compiled twice by target_clones on x86-64 with GCC (x86-64-v3 and the
-// baseline, as parallel_bond_lanes.cpp: base/lane_clones.h), with -fno-math-errno,
-// -ffp-contract=off and -fno-trapping-math (lib/CMakeLists.txt).
+// baseline, as parallel_bond_lanes.cpp: base/lane_clones.h), with -fno-math-errno and
+// -fno-trapping-math, in a library built with -ffp-contract=off (lib/CMakeLists.txt).
 #include "contact/hertz_mindlin_lanes.h"
 
 #include <cmath>
@@ -64,7 +64,9 @@ STALK_LANE_CLONES void update_contact_lanes(ContactLanes& c, int n, double dt, d
            ftz = -st_raw * sz - damper_t * vtz;
     const double cap = c.static_friction[l] * fn;
     const double magnitude = std::sqrt(ftx * ftx + fty * fty + ftz * ftz);
-    const bool sliding = magnitude > cap;  // implies magnitude > 0: cap ≥ 0
+    // cap ≥ 0 (μs ≥ 0 by the material schema, fn ≥ 0), so sliding implies magnitude > 0 and
+    // the quotient below is the scalar kernel's; its other lanes' values are not selected.
+    const bool sliding = magnitude > cap;
     const double scale = cap / magnitude;
     const double gx = ftx * scale, gy = fty * scale, gz = ftz * scale;
     const double hx = -(gx + damper_t * vtx) / st_raw, hy = -(gy + damper_t * vty) / st_raw,

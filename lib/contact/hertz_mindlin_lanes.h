@@ -1,9 +1,9 @@
 // Hertz–Mindlin (hertz_mindlin.h) for a chunk of touching particle pairs at once, in lanes:
 // each input and output is one array per component with one entry per contact, so the compiler
-// keeps kLanes contacts in SIMD registers through one branch-free loop body (the step loop's
+// keeps kContactLanes contacts in SIMD registers through one branch-free loop body (the step loop's
 // contact pass).
 //
-// Equations: those of hertz_mindlin.h and of the step loop's contact row (simulation.h), each
+// Equations: those of hertz_mindlin.h and of the step loop's contact row (sim/forces.cpp), each
 // operation in the same order and grouping as the scalar code, so that every lane gives the bits
 // of hertz_mindlin() and of the row's energy and dissipation:
 //   d = x_i − x_j, δn = (Ri + Rj) − |d|, n = d/|d|,
@@ -15,7 +15,7 @@
 //   stored energy E = 2/5 Fe δn + ½ St |δt|²  (Fe = 4/3 E* √R* δn^(3/2)),
 //   dissipated over the step  D = −½ (F_old + F)·v Δt − (E − E_old).
 // The Coulomb branch and the "no force" case are selects, not branches. The file is built
-// without contracting multiply–adds and without errno, as parallel_bond_lanes.cpp, so the AVX2
+// without errno and floating-point traps, in a library that fuses no multiply–add, so the AVX2
 // and the baseline clones give the same bits as the scalar kernel
 // (tests/unit/hertz_mindlin_lanes_test.cpp).
 //
@@ -31,8 +31,8 @@ namespace stalk::contact {
 
 inline constexpr int kContactLanes = 32;
 
-/// One chunk of touching particle pairs. Fill lanes [0, n) (load_pair, load_state, or the step
-/// loop's own gathers), call update_contact_lanes, read the outputs.
+/// One chunk of touching particle pairs. Fill lanes [0, n) (set_row, load_pair and the scalar
+/// fields), call update_contact_lanes, read the outputs.
 struct ContactLanes {
   // Inputs.
   double d[3][kContactLanes];                         ///< m, x_i − x_j

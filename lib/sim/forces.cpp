@@ -55,6 +55,7 @@ void Simulation::finish_interactions() {
     const std::size_t end = std::min(bonds_.size(), (b + 1) * kBlock);
     for (std::size_t k = b * kBlock; k < end; ++k)
       if (broke_[k]) {
+        bonds_.status[k] = store::BondStatus::broken;
         breaks_.push_back({static_cast<std::uint32_t>(k), t_end, bond_state_.break_mode[k]});
         broke_[k] = 0;
       }
@@ -100,29 +101,19 @@ void Simulation::bond_block(std::size_t blk, std::size_t begin, std::size_t end)
     if (row[n - 1] - row[0] == static_cast<std::uint32_t>(n - 1) &&
         !bond::load_bodies_rows(lanes, n, row[0], columns, increment_dt_)) {
       bond::update_rows(lanes, n, row[0], columns, increment_dt_);
-      for (int l = 0; l < n; ++l) {
-        const std::size_t r = row[l];
-        const bond::FailureMode mode =
-            bond::failure_mode(bond_state_.tensile_index[r], bond_state_.shear_index[r]);
-        if (mode == bond::FailureMode::none) continue;
-        released += break_bond(r,
-                               {bond_state_.normal_force[r], bond_state_.shear_force[r],
-                                bond_state_.twisting_moment[r], bond_state_.bending_moment[r]},
-                               mode);
-        ++n_broken;
-      }
-      continue;
+    } else {
+      bond::load_rows(lanes, n, row, columns);
+      bond::update_lanes(lanes, n, increment_dt_);
+      for (int l = 0; l < n; ++l)
+        if (bond::needs_reference(lanes, l))
+          bond::update_lane_reference(lanes, l, bond::parameters_of(bonds_, row[l]), increment_dt_);
+      bond::store_rows(lanes, n, row, columns);
     }
-    bond::load_rows(lanes, n, row, columns);
-    bond::update_lanes(lanes, n, increment_dt_);
-    for (int l = 0; l < n; ++l)
-      if (bond::needs_reference(lanes, l))
-        bond::update_lane_reference(lanes, l, bond::parameters_of(bonds_, row[l]), increment_dt_);
-    bond::store_rows(lanes, n, row, columns);
     for (int l = 0; l < n; ++l) {
-      const bond::FailureMode mode = bond::failure_mode(lanes.tensile[l], lanes.shearing[l]);
+      const bond::FailureMode mode =
+          bond::failure_mode(bond_state_.tensile_index[row[l]], bond_state_.shear_index[row[l]]);
       if (mode == bond::FailureMode::none) continue;
-      released += break_bond(row[l], lanes.out_state(l), mode);
+      released += break_bond(row[l], mode);
       ++n_broken;
     }
   }
@@ -131,8 +122,11 @@ void Simulation::bond_block(std::size_t blk, std::size_t begin, std::size_t end)
   part_.n_broken[blk] = n_broken;
 }
 
-double Simulation::break_bond(std::size_t k, const bond::BondState& s, bond::FailureMode mode) {
-  bonds_.status[k] = store::BondStatus::broken;
+double Simulation::break_bond(std::size_t k, bond::FailureMode mode) {
+  // The status changes in finish_interactions, after the pass: the contact pass, running beside
+  // this one on other threads, reads the statuses of bonds in every block.
+  const bond::BondState s{bond_state_.normal_force[k], bond_state_.shear_force[k],
+                          bond_state_.twisting_moment[k], bond_state_.bending_moment[k]};
   bond_state_.break_time[k] = time_ + dt_;
   bond_state_.break_mode[k] = static_cast<std::uint8_t>(mode);
   bond_state_.force_i[k].setZero(), bond_state_.torque_i[k].setZero();
@@ -171,7 +165,7 @@ void Simulation::damped_bond_block(std::size_t blk, std::size_t begin, std::size
     bond_state_.bending_moment[k] = up.state.bending_moment;
     bond_state_.previous_normal[k] = kin.normal;
     if (up.failure.mode != bond::FailureMode::none) {
-      released += break_bond(k, up.state, up.failure.mode);
+      released += break_bond(k, up.failure.mode);
       ++n_broken;
       continue;
     }

@@ -133,9 +133,9 @@ class Simulation {
   void drift_block(std::size_t block, std::size_t begin, std::size_t end);
   void bond_block(std::size_t block, std::size_t begin, std::size_t end);
   void damped_bond_block(std::size_t block, std::size_t begin, std::size_t end);
-  /// Marks bond k broken in this step's state s (its loads dropped); returns the energy its
-  /// springs held, J.
-  double break_bond(std::size_t k, const bond::BondState& s, bond::FailureMode mode);
+  /// Bond k fails in the state its columns now hold: its loads are dropped and broke_[k] set
+  /// (finish_interactions marks it broken); returns the energy its springs held, J.
+  double break_bond(std::size_t k, bond::FailureMode mode);
   void contact_block(std::size_t block, std::size_t begin, std::size_t end);
   /// The lanes' gathers of the touching rows row[0..n) (their d and radii already loaded), and
   /// the write-back of their outputs.

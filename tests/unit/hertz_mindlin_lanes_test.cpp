@@ -1,9 +1,11 @@
 // The contact lanes (lib/contact/hertz_mindlin_lanes.h) against the scalar Hertz–Mindlin kernel
 // and the contact row of the step loop, which they must reproduce bit for bit: sticking and
-// sliding contacts, both damping forms, springs out of the plane, pairs of driven bodies, and
-// pairs whose spheres only just touch.
+// sliding contacts, both damping forms, springs out of the plane, pairs of driven bodies, pairs
+// whose normal force clamps at zero, and pairs whose spheres only just touch or do not.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -65,9 +67,10 @@ Row reference_row(const Case& c, double dt, double step) {
 }
 
 // Contacts as a loaded tube holds them: centres up to 1 % of a radius inside touching (a few
-// exactly at it, and apart by one rounding), velocities of cm/s, spins of tens of rad/s,
-// springs of microns partly out of the present plane, friction low enough in every third pair
-// for it to slide; pairs of bast on bast, bast on core, with either damping form.
+// exactly at it, and apart by one rounding; every seventh barely touching and parting), velocities
+// of cm/s, spins of tens of rad/s, springs of microns partly out of the present plane, friction low
+// enough in every third pair for it to slide; pairs of bast on bast, bast on core, with either
+// damping form.
 std::vector<Case> random_cases(std::size_t n, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -83,14 +86,25 @@ std::vector<Case> random_cases(std::size_t n, unsigned seed) {
     const Vec3 axis = vec(1.0).normalized();
     c.i = {vec(1e-2), vec(1e-2), vec(50.0), kR * (1.0 + 0.1 * u(rng))};
     c.j = {Vec3::Zero(), vec(1e-2), vec(50.0), kR * (1.0 + 0.1 * u(rng))};
-    const double gap = k % 50 == 0 ? 0.0 : -0.01 * kR * (0.5 + 0.5 * u(rng));
+    const double gap = k % 50 == 0  ? 0.0
+                       : k % 7 == 3 ? -1e-6 * kR  // barely touching and parting fast:
+                                    : -0.01 * kR * (0.5 + 0.5 * u(rng));
     c.j.x = c.i.x - (c.i.r + c.j.r + gap) * axis;
+    if (k % 7 == 3) c.i.v += 0.05 * axis;  // the dashpot outweighs the spring, fn clamps at 0
     c.m_star = k % 40 == 1 ? 0.0 : 1.7e-6 * (1.0 + 0.5 * u(rng));
     c.pair = pairs[k % 3];
     c.spring = k % 10 == 0 ? Vec3(Vec3::Zero()) : Vec3(vec(2e-6));
     c.old_force = vec(0.5), c.old_energy = 1e-7 * (1.0 + u(rng));
   }
   return out;
+}
+
+// Equal to the last bit, the sign of a zero included.
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return same_bits(a[0], b[0]) && same_bits(a[1], b[1]) && same_bits(a[2], b[2]);
 }
 
 void load(ContactLanes& lanes, int l, const Case& c) {
@@ -111,7 +125,8 @@ TEST_CASE("the contact lanes give the scalar Hertz-Mindlin row's bits", "[contac
   constexpr double dt = 1e-6;
   const std::size_t n_contacts = 2000;
   const auto cases = random_cases(n_contacts, 3);
-  std::size_t k = 0, n_sliding = 0, n_no_force = 0, n_undamped = 0, n_mismatch = 0;
+  std::size_t k = 0, n_sliding = 0, n_no_force = 0, n_undamped = 0, n_clamped = 0;
+  std::size_t n_refreshed = 0, n_mismatch = 0;
   // Chunks of several fills, the full one included, so the vector remainder is covered too.
   const int fills[] = {1, 3, contact::kContactLanes, 7, contact::kContactLanes - 1, 16};
   for (int chunk = 0; k < n_contacts; ++chunk) {
@@ -125,28 +140,34 @@ TEST_CASE("the contact lanes give the scalar Hertz-Mindlin row's bits", "[contac
     for (int l = 0; l < n; ++l, ++k) {
       const Case& c = cases[k];
       const Row ref = reference_row(c, increment, dt);
-      const bool same = lanes.overlap[l] == ref.overlap &&
-                        lanes.normal_force[l] == ref.normal_force &&
-                        lanes.rolling[l] == ref.rolling && lanes.energy[l] == ref.energy &&
-                        lanes.dissipated[l] == ref.dissipated &&
-                        ContactLanes::row(lanes.spring, l) == ref.spring &&
-                        ContactLanes::row(lanes.force, l) == ref.force &&
-                        ContactLanes::row(lanes.torque_i, l) == ref.torque_i &&
-                        ContactLanes::row(lanes.torque_j, l) == ref.torque_j;
+      const bool same = same_bits(lanes.overlap[l], ref.overlap) &&
+                        same_bits(lanes.normal_force[l], ref.normal_force) &&
+                        same_bits(lanes.rolling[l], ref.rolling) &&
+                        same_bits(lanes.energy[l], ref.energy) &&
+                        same_bits(lanes.dissipated[l], ref.dissipated) &&
+                        same_bits(ContactLanes::row(lanes.spring, l), ref.spring) &&
+                        same_bits(ContactLanes::row(lanes.force, l), ref.force) &&
+                        same_bits(ContactLanes::row(lanes.torque_i, l), ref.torque_i) &&
+                        same_bits(ContactLanes::row(lanes.torque_j, l), ref.torque_j);
       if (!same) {
         ++n_mismatch;
         UNSCOPED_INFO("contact " << k << ": force " << ContactLanes::row(lanes.force, l).transpose()
                                  << " against " << ref.force.transpose());
       }
       n_sliding += ref.is_sliding;
+      n_clamped += ref.overlap > 0 && ref.normal_force == 0.0;
+      n_refreshed += increment == 0.0;
       n_no_force += !(ref.overlap > 0);
       n_undamped += c.m_star == 0.0;
     }
   }
-  INFO(n_sliding << " sliding, " << n_no_force << " without overlap, " << n_undamped
-                 << " without dashpots, of " << n_contacts);
+  INFO(n_sliding << " sliding, " << n_no_force << " without overlap, " << n_clamped
+                 << " clamped at fn = 0, " << n_undamped << " without dashpots, " << n_refreshed
+                 << " refreshed (no increment), of " << n_contacts);
   CHECK(n_mismatch == 0);
   CHECK(n_sliding > 100);  // each branch of the kernel is taken many times
   CHECK(n_no_force > 0);
+  CHECK(n_clamped > 10);
   CHECK(n_undamped > 10);
+  CHECK(n_refreshed > 10);
 }

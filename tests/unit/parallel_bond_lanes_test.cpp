@@ -2,7 +2,9 @@
 // reproduce bit for bit, in the vectorized lanes and in those that take the scalar kernel.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -268,87 +270,136 @@ TEST_CASE("load_rows and store_rows carry a block's intact bonds through the lan
   CHECK(worst == 0.0);
 }
 
+namespace {
+
+// The columns of a chain of bonds for load_rows, store_rows and update_rows: bond k joins
+// particles 2k and 2k + 1; loads and indices start at values no update gives.
+struct Columns {
+  std::vector<std::uint32_t> pi, pj;
+  std::vector<Vec3> x, v, w;
+  std::vector<double> r, fn, mt, tensile, shear;
+  std::vector<Vec3> fs, mb, previous, force_i, torque_i, torque_j;
+
+  explicit Columns(const std::vector<Case>& cs) {
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      pi.push_back(static_cast<std::uint32_t>(2 * k));
+      pj.push_back(static_cast<std::uint32_t>(2 * k + 1));
+      for (const BodyMotion* b : {&cs[k].i, &cs[k].j})
+        x.push_back(b->position), v.push_back(b->velocity), w.push_back(b->angular_velocity),
+            r.push_back(b->radius);
+      fn.push_back(cs[k].state.normal_force), mt.push_back(cs[k].state.twisting_moment);
+      fs.push_back(cs[k].state.shear_force), mb.push_back(cs[k].state.bending_moment);
+      previous.push_back(cs[k].previous);
+    }
+    tensile.assign(cs.size(), -1.0), shear.assign(cs.size(), -1.0);
+    force_i.assign(cs.size(), Vec3(-7.0, -7.0, -7.0)), torque_i = force_i, torque_j = force_i;
+  }
+  bond::BondColumns view(const bond::BondConstants& k) {
+    return {pi.data(),
+            pj.data(),
+            x.data(),
+            v.data(),
+            w.data(),
+            r.data(),
+            &k,
+            fn.data(),
+            fs.data(),
+            mt.data(),
+            mb.data(),
+            previous.data(),
+            force_i.data(),
+            torque_i.data(),
+            torque_j.data(),
+            tensile.data(),
+            shear.data()};
+  }
+};
+
+// Equal to the last bit, the sign of a zero included.
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+}  // namespace
+
 TEST_CASE("a run of intact bonds updated in place gives the lanes' bits", "[bond][lanes]") {
   // update_rows reads and writes the columns themselves; it must leave them exactly as
-  // load_rows, update_lanes and store_rows do, and load_bodies_rows must send a run that holds
-  // a first update or a large spin to that path instead.
+  // load_rows, update_lanes and store_rows do, rows outside the run untouched: a full run in
+  // the middle of the columns and a short one at their end, as the step loop makes them.
+  constexpr double dt = 1e-6;
+  const std::size_t n_bonds = 3 * bond::kLanes;
+  const auto cases = random_cases(n_bonds, 13);
+  const store::BondStore bonds = store_of(n_bonds);
+  const bond::BondConstants constants(bonds);
+  Columns buffered(cases), in_place(cases);
+  for (const auto& [first, n] :
+       {std::pair{std::size_t{37}, bond::kLanes}, std::pair{n_bonds - 11, 11}}) {
+    std::uint32_t row[bond::kLanes];
+    for (int l = 0; l < n; ++l)
+      row[l] = static_cast<std::uint32_t>(first + l);
+    BondLanes a, b;
+    bond::load_rows(a, n, row, buffered.view(constants));
+    bond::update_lanes(a, n, dt);
+    for (int l = 0; l < n; ++l)
+      REQUIRE_FALSE(bond::needs_reference(a, l));
+    bond::store_rows(a, n, row, buffered.view(constants));
+    REQUIRE_FALSE(bond::load_bodies_rows(b, n, first, in_place.view(constants), dt));
+    bond::update_rows(b, n, first, in_place.view(constants), dt);
+  }
+  CHECK(same_bits(in_place.fn, buffered.fn));
+  CHECK(same_bits(in_place.mt, buffered.mt));
+  CHECK(same_bits(in_place.fs, buffered.fs));
+  CHECK(same_bits(in_place.mb, buffered.mb));
+  CHECK(same_bits(in_place.previous, buffered.previous));
+  CHECK(same_bits(in_place.force_i, buffered.force_i));
+  CHECK(same_bits(in_place.torque_i, buffered.torque_i));
+  CHECK(same_bits(in_place.torque_j, buffered.torque_j));
+  CHECK(same_bits(in_place.tensile, buffered.tensile));
+  CHECK(same_bits(in_place.shear, buffered.shear));
+  CHECK(in_place.fn[36] == cases[36].state.normal_force);  // before the first run
+  CHECK(in_place.tensile[36] == -1.0);
+  CHECK(in_place.fn[37] != cases[37].state.normal_force);  // in it
+}
+
+TEST_CASE("load_bodies_rows sends a run to the scalar kernel exactly when a lane needs it",
+          "[bond][lanes]") {
+  // Spins that put θ² = |ω̄ Δt|² within a few roundings of the series' limit, in one lane of
+  // each run, and a bond's first update: the pre-check must agree with needs_reference on the
+  // kernel's own output, lane for lane.
   constexpr double dt = 1e-6;
   constexpr int n = bond::kLanes;
-  auto cases = random_cases(n, 13);
   const store::BondStore bonds = store_of(n);
   const bond::BondConstants constants(bonds);
-  struct Columns {
-    std::vector<std::uint32_t> pi, pj;
-    std::vector<Vec3> x, v, w;
-    std::vector<double> r, fn, mt, tensile, shear;
-    std::vector<Vec3> fs, mb, previous, force_i, torque_i, torque_j;
-    bond::BondColumns view(const bond::BondConstants& k) {
-      return {pi.data(),
-              pj.data(),
-              x.data(),
-              v.data(),
-              w.data(),
-              r.data(),
-              &k,
-              fn.data(),
-              fs.data(),
-              mt.data(),
-              mb.data(),
-              previous.data(),
-              force_i.data(),
-              torque_i.data(),
-              torque_j.data(),
-              tensile.data(),
-              shear.data()};
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int n_sent = 0, n_runs = 0;
+  for (int trial = 0; trial < 400; ++trial, ++n_runs) {
+    auto cases = random_cases(n, 100 + static_cast<unsigned>(trial));
+    const int l0 = trial % n;
+    if (trial % 40 == 39) {
+      cases[l0].previous = Vec3::Zero(), cases[l0].state = {};
+    } else {
+      // |θ| = 1e-3 (1 + ε), ε of a few 1e-16: just inside or just outside the series.
+      const Vec3 axis = Vec3(u(rng), u(rng), u(rng)).normalized();
+      const double theta = 1e-3 * (1.0 + 4e-16 * u(rng));
+      cases[l0].i.angular_velocity = cases[l0].j.angular_velocity = theta / dt * axis;
     }
-  };
-  const auto columns_of = [&](const std::vector<Case>& cs) {
-    Columns c;
-    for (std::size_t k = 0; k < cs.size(); ++k) {
-      c.pi.push_back(static_cast<std::uint32_t>(2 * k));
-      c.pj.push_back(static_cast<std::uint32_t>(2 * k + 1));
-      for (const BodyMotion* b : {&cs[k].i, &cs[k].j})
-        c.x.push_back(b->position), c.v.push_back(b->velocity), c.w.push_back(b->angular_velocity),
-            c.r.push_back(b->radius);
-      c.fn.push_back(cs[k].state.normal_force), c.mt.push_back(cs[k].state.twisting_moment);
-      c.fs.push_back(cs[k].state.shear_force), c.mb.push_back(cs[k].state.bending_moment);
-      c.previous.push_back(cs[k].previous);
-    }
-    const Vec3 untouched(-7.0, -7.0, -7.0);
-    c.tensile.assign(cs.size(), -1.0), c.shear.assign(cs.size(), -1.0);
-    c.force_i.assign(cs.size(), untouched), c.torque_i = c.force_i, c.torque_j = c.force_i;
-    return c;
-  };
-  std::uint32_t row[n];
-  for (int l = 0; l < n; ++l)
-    row[l] = static_cast<std::uint32_t>(l);
-
-  Columns buffered = columns_of(cases), in_place = columns_of(cases);
-  BondLanes a, b;
-  bond::load_rows(a, n, row, buffered.view(constants));
-  bond::update_lanes(a, n, dt);
-  bond::store_rows(a, n, row, buffered.view(constants));
-  REQUIRE_FALSE(bond::load_bodies_rows(b, n, 0, in_place.view(constants), dt));
-  bond::update_rows(b, n, 0, in_place.view(constants), dt);
-  CHECK(in_place.fn == buffered.fn);
-  CHECK(in_place.mt == buffered.mt);
-  CHECK(in_place.fs == buffered.fs);
-  CHECK(in_place.mb == buffered.mb);
-  CHECK(in_place.previous == buffered.previous);
-  CHECK(in_place.force_i == buffered.force_i);
-  CHECK(in_place.torque_i == buffered.torque_i);
-  CHECK(in_place.torque_j == buffered.torque_j);
-  CHECK(in_place.tensile == buffered.tensile);
-  CHECK(in_place.shear == buffered.shear);
-
-  // One lane of the run that the scalar kernel must take, at either end.
-  auto formed = cases;
-  formed[0].previous = Vec3::Zero(), formed[0].state = {};
-  Columns c1 = columns_of(formed);
-  CHECK(bond::load_bodies_rows(b, n, 0, c1.view(constants), dt));
-  auto spun = cases;
-  spun[n - 1].i.angular_velocity = Vec3(1500.0, -800.0, 600.0);
-  spun[n - 1].j.angular_velocity = Vec3(1500.0, -800.0, 700.0);
-  Columns c2 = columns_of(spun);
-  CHECK(bond::load_bodies_rows(b, n, 0, c2.view(constants), dt));
+    Columns c(cases);
+    BondLanes a, b;
+    std::uint32_t row[n];
+    for (int l = 0; l < n; ++l)
+      row[l] = static_cast<std::uint32_t>(l);
+    bond::load_rows(a, n, row, c.view(constants));
+    bond::update_lanes(a, n, dt);
+    bool any = false;
+    for (int l = 0; l < n; ++l)
+      any = any || bond::needs_reference(a, l);
+    const bool sent = bond::load_bodies_rows(b, n, 0, c.view(constants), dt);
+    CHECK(sent == any);
+    n_sent += sent;
+  }
+  INFO(n_sent << " of " << n_runs << " runs sent to the scalar kernel");
+  CHECK(n_sent > 20);  // the threshold is crossed both ways
+  CHECK(n_sent < n_runs - 20);
 }
