@@ -10,7 +10,7 @@ namespace stalk::test {
 namespace {
 
 /// The default specimen with its material table (specimen materials, then steel).
-sim::Simulation default_specimen(int n_threads) {
+sim::Simulation default_specimen(int n_threads, bool bonded_pairs_contact = true) {
   // Weak bonds, so that the short run reaches failure (the paper's σc/Sn is 2.3 mm of stretch).
   auto spec = build_document(specimen_document(
       "tomato_shear_80mm.yaml",
@@ -21,6 +21,7 @@ sim::Simulation default_specimen(int n_threads) {
   auto table = sim::make_material_table(materials, library.interactions(kSourceDir / "specimens"));
   sim::Settings s;
   s.n_threads = n_threads;
+  s.bonded_pairs_contact = bonded_pairs_contact;
   return sim::Simulation(std::move(spec.particles), std::move(spec.bonds), std::move(table), s);
 }
 
@@ -106,6 +107,25 @@ TEST_CASE("One and two threads press the default specimen with the blade identic
   CHECK(identical);
   record_verification("9 threads", "blade pressing to failure, 1 vs 2 threads",
                       "bitwise equality of all columns", 0.0, identical ? 0.0 : 1.0);
+}
+
+TEST_CASE("Without Hertz-Mindlin between bonded spheres, one and two threads press identically",
+          "[verification][threads]") {
+  // Here the contact pass asks whether each pair's bond is intact while the bond pass, on the
+  // other thread, breaks bonds: the answer must not depend on which ran first (a bond's status
+  // changes only after both passes). The race this rules out is rare in this scene, at the
+  // boundary of the threads' halves; the test checks the configuration as a whole.
+  auto one = default_specimen(1, false);
+  auto two = default_specimen(2, false);
+  REQUIRE(press(one) > 0);
+  press(two);
+  REQUIRE(one.n_broken_bonds() > 0);
+  CHECK(one.n_broken_bonds() == two.n_broken_bonds());
+  CHECK(one.tools()[0].sensor().force == two.tools()[0].sensor().force);
+  CHECK(same_bits(one.contacts().tangential_spring, two.contacts().tangential_spring));
+  CHECK(same_bits(one.particles().position, two.particles().position));
+  CHECK(same_bits(one.motion().angular_velocity, two.motion().angular_velocity));
+  CHECK(one.energy().balance() == two.energy().balance());
 }
 
 }  // namespace
