@@ -1,9 +1,13 @@
 // Shared helpers of the test suite: one tolerance helper, and specimen loading.
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -26,6 +30,18 @@ inline const std::filesystem::path kSourceDir = STALK_SOURCE_DIR;
 inline bool close_rel(double measured, double expected, double rel) {
   const double scale = expected == 0.0 ? 1.0 : std::abs(expected);
   return std::abs(measured - expected) <= rel * scale;
+}
+
+/// Equal to the last bit, the sign of a zero included (== takes −0 for +0).
+inline bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+inline bool same_bits(const base::Vec3& a, const base::Vec3& b) {
+  return same_bits(a[0], b[0]) && same_bits(a[1], b[1]) && same_bits(a[2], b[2]);
+}
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
 #define STALK_CHECK_REL(measured, expected, rel)                                             \

@@ -1,7 +1,7 @@
 // The lanes of parallel_bond_lanes.h. Their one loop body, update_body, is plain arithmetic (no
 // branches, no calls but sqrt); update_lanes runs it on the lanes' own arrays and update_rows on
 // the store's columns in place. Both are compiled twice by target_clones on x86-64 with GCC
-// (base/lane_clones.h): for x86-64-v3 (AVX2: four lanes per register) and for the baseline
+// (base/lanes.h): for x86-64-v3 (AVX2: four lanes per register) and for the baseline
 // (SSE2: two), the one the processor supports chosen when the program loads; elsewhere once,
 // for the target. The file is built with -fno-math-errno, so that sqrt vectorizes, and the
 // library with -ffp-contract=off, so that no clone fuses a multiply–add the other does not
@@ -10,7 +10,7 @@
 
 #include <numbers>
 
-#include "base/lane_clones.h"
+#include "base/lanes.h"
 
 namespace stalk::bond {
 
@@ -142,10 +142,6 @@ template <std::size_t kD, std::size_t kL>
                                                double dt) {
   // Every operation in the order and grouping of parallel_bond.h (Eigen evaluates a 3-vector
   // expression component by component, and a dot product as (x x' + y y') + z z').
-  const auto cross = [](double ax, double ay, double az, double bx, double by, double bz,
-                        double& cx, double& cy, double& cz) {
-    cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
-  };
   const auto get = [](const double* p, int d, int l) { return p[d * kD + l * kL]; };
   const auto put = [](double* p, int l, double x, double y, double z) {
     p[l * kL] = x, p[kD + l * kL] = y, p[2 * kD + l * kL] = z;
@@ -164,8 +160,8 @@ template <std::size_t kD, std::size_t kL>
     const double wix = b.wi[0][l], wiy = b.wi[1][l], wiz = b.wi[2][l];
     const double wjx = b.wj[0][l], wjy = b.wj[1][l], wjz = b.wj[2][l];
     double cix, ciy, ciz, cjx, cjy, cjz;
-    cross(wix, wiy, wiz, aix, aiy, aiz, cix, ciy, ciz);
-    cross(wjx, wjy, wjz, ajx, ajy, ajz, cjx, cjy, cjz);
+    base::lane_cross(wix, wiy, wiz, aix, aiy, aiz, cix, ciy, ciz);
+    base::lane_cross(wjx, wjy, wjz, ajx, ajy, ajz, cjx, cjy, cjz);
     // v = (v_j + ω_j × (x_c − x_j)) − (v_i + ω_i × (x_c − x_i))
     const double vx = (b.vj[0][l] + cjx) - (b.vi[0][l] + cix);
     const double vy = (b.vj[1][l] + cjy) - (b.vi[1][l] + ciy);
@@ -182,18 +178,18 @@ template <std::size_t kD, std::size_t kL>
     b.spin2[l] = t2;
     const auto spin = [&](double& x, double& y, double& z) {
       double cx, cy, cz, ex, ey, ez;
-      cross(tx, ty, tz, x, y, z, cx, cy, cz);
-      cross(tx, ty, tz, cx, cy, cz, ex, ey, ez);
+      base::lane_cross(tx, ty, tz, x, y, z, cx, cy, cz);
+      base::lane_cross(tx, ty, tz, cx, cy, cz, ex, ey, ez);
       x = x + sa * cx + sb * ex, y = y + sa * cy + sb * ey, z = z + sa * cz + sb * ez;
     };
     double px = get(f.previous, 0, l), py = get(f.previous, 1, l), pz = get(f.previous, 2, l);
     spin(px, py, pz);
     double cx, cy, cz;
-    cross(px, py, pz, nx, ny, nz, cx, cy, cz);
+    base::lane_cross(px, py, pz, nx, ny, nz, cx, cy, cz);
     const double d = px * nx + py * ny + pz * nz, e = 1.0 / (1.0 + d);
     const auto tilt = [&](double& x, double& y, double& z) {
       double kx, ky, kz;
-      cross(cx, cy, cz, x, y, z, kx, ky, kz);
+      base::lane_cross(cx, cy, cz, x, y, z, kx, ky, kz);
       const double ce = (cx * x + cy * y + cz * z) * e;
       const double rx = d * x + kx + ce * cx, ry = d * y + ky + ce * cy, rz = d * z + kz + ce * cz;
       const double rn = rx * nx + ry * ny + rz * nz;
@@ -225,8 +221,8 @@ template <std::size_t kD, std::size_t kL>
     const double fix = -fjx, fiy = -fjy, fiz = -fjz;
     const double mx = mt * nx + mbx, my = mt * ny + mby, mz = mt * nz + mbz;
     double tix, tiy, tiz, tjx, tjy, tjz;
-    cross(aix, aiy, aiz, fix, fiy, fiz, tix, tiy, tiz);
-    cross(ajx, ajy, ajz, fjx, fjy, fjz, tjx, tjy, tjz);
+    base::lane_cross(aix, aiy, aiz, fix, fiy, fiz, tix, tiy, tiz);
+    base::lane_cross(ajx, ajy, ajz, fjx, fjy, fjz, tjx, tjy, tjz);
     put(f.force_i, l, fix, fiy, fiz);
     put(f.torque_i, l, tix + mx, tiy + my, tiz + mz);
     put(f.torque_j, l, tjx - mx, tjy - my, tjz - mz);

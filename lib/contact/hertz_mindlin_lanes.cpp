@@ -1,12 +1,12 @@
 // The lanes of hertz_mindlin_lanes.h: one loop body in plain arithmetic (selects, no branches,
 // no calls but sqrt), compiled twice by target_clones on x86-64 with GCC (x86-64-v3 and the
-// baseline, as parallel_bond_lanes.cpp: base/lane_clones.h), with -fno-math-errno and
+// baseline, as parallel_bond_lanes.cpp: base/lanes.h), with -fno-math-errno and
 // -fno-trapping-math, in a library built with -ffp-contract=off (lib/CMakeLists.txt).
 #include "contact/hertz_mindlin_lanes.h"
 
 #include <cmath>
 
-#include "base/lane_clones.h"
+#include "base/lanes.h"
 
 namespace stalk::contact {
 
@@ -14,10 +14,6 @@ STALK_LANE_CLONES void update_contact_lanes(ContactLanes& c, int n, double dt, d
   // Each operation in the order and grouping of the scalar code (Eigen evaluates a 3-vector
   // expression component by component, a dot product as (x x' + y y') + z z', a cross product
   // as (a_y b_z − a_z b_y, a_z b_x − a_x b_z, a_x b_y − a_y b_x)).
-  const auto cross = [](double ax, double ay, double az, double bx, double by, double bz,
-                        double& cx, double& cy, double& cz) {
-    cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
-  };
 #pragma omp simd
   for (int l = 0; l < n; ++l) {
     // Kinematics (the step loop's contact row).
@@ -29,8 +25,8 @@ STALK_LANE_CLONES void update_contact_lanes(ContactLanes& c, int n, double dt, d
     const double aix = si * nx, aiy = si * ny, aiz = si * nz;
     const double ajx = sj * nx, ajy = sj * ny, ajz = sj * nz;
     double cix, ciy, ciz, cjx, cjy, cjz;
-    cross(c.wi[0][l], c.wi[1][l], c.wi[2][l], aix, aiy, aiz, cix, ciy, ciz);
-    cross(c.wj[0][l], c.wj[1][l], c.wj[2][l], ajx, ajy, ajz, cjx, cjy, cjz);
+    base::lane_cross(c.wi[0][l], c.wi[1][l], c.wi[2][l], aix, aiy, aiz, cix, ciy, ciz);
+    base::lane_cross(c.wj[0][l], c.wj[1][l], c.wj[2][l], ajx, ajy, ajz, cjx, cjy, cjz);
     const double vx = c.vi[0][l] + cix - c.vj[0][l] - cjx;
     const double vy = c.vi[1][l] + ciy - c.vj[1][l] - cjy;
     const double vz = c.vi[2][l] + ciz - c.vj[2][l] - cjz;
@@ -82,8 +78,8 @@ STALK_LANE_CLONES void update_contact_lanes(ContactLanes& c, int n, double dt, d
 
     // The row: loads, energy, dissipation.
     double tix, tiy, tiz, tjx, tjy, tjz;
-    cross(aix, aiy, aiz, fx, fy, fz, tix, tiy, tiz);
-    cross(ajx, ajy, ajz, -fx, -fy, -fz, tjx, tjy, tjz);
+    base::lane_cross(aix, aiy, aiz, fx, fy, fz, tix, tiy, tiz);
+    base::lane_cross(ajx, ajy, ajz, -fx, -fy, -fz, tjx, tjy, tjz);
     const double energy = 0.4 * elastic * overlap + 0.5 * st * (sx * sx + sy * sy + sz * sz);
     const double power = (c.old_force[0][l] + fx) * vx + (c.old_force[1][l] + fy) * vy +
                          (c.old_force[2][l] + fz) * vz;

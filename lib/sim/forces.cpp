@@ -248,10 +248,8 @@ void Simulation::load_contact_lanes(contact::ContactLanes& lanes, int n,
     ContactLanes::set_row(lanes.vj, l, motion_.velocity[j]);
     ContactLanes::set_row(lanes.wi, l, motion_.angular_velocity[i]);
     ContactLanes::set_row(lanes.wj, l, motion_.angular_velocity[j]);
-    const double mi = motion_.driver[i] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[i];
-    const double mj = motion_.driver[j] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[j];
     // Two driven particles have no finite reduced mass: no dashpot acts between them.
-    const double m_star = contact::effective(mi, mj);
+    const double m_star = contact::effective(contact_mass(i), contact_mass(j));
     lanes.m_star[l] = std::isinf(m_star) ? 0.0 : m_star;
     lanes.r_star[l] = contact::effective(lanes.ri[l], lanes.rj[l]);
     lanes.load_pair(l, materials_.pair(particles_.material[i], particles_.material[j]));
@@ -300,7 +298,7 @@ void Simulation::tool_contact_block(std::size_t blk, std::size_t begin, std::siz
     const Vec3& w = motion_.angular_velocity[p];
     const Vec3 v = motion_.velocity[p] + w.cross(arm) - tool.velocity_at(point);
     const auto& pair = materials_.pair(particles_.material[p], tool.material());
-    const double m = motion_.driver[p] >= 0 ? kInfinity : 1.0 / motion_.inverse_mass[p];
+    const double m = contact_mass(p);
     // A driven particle against a tool: both infinitely heavy, no dashpot can act.
     contact::ContactKinematics kin{r, std::isinf(m) ? 0.0 : m, overlap, n, v};
     contact::ContactState state{tool_contacts_.tangential_spring[k]};

@@ -3,9 +3,7 @@
 // sliding contacts, both damping forms, springs out of the plane, pairs of driven bodies, pairs
 // whose normal force clamps at zero, and pairs whose spheres only just touch or do not.
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -18,6 +16,7 @@
 using namespace stalk;
 using base::Vec3;
 using contact::ContactLanes;
+using test::same_bits;
 
 namespace {
 
@@ -97,14 +96,6 @@ std::vector<Case> random_cases(std::size_t n, unsigned seed) {
     c.old_force = vec(0.5), c.old_energy = 1e-7 * (1.0 + u(rng));
   }
   return out;
-}
-
-// Equal to the last bit, the sign of a zero included.
-bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-bool same_bits(const Vec3& a, const Vec3& b) {
-  return same_bits(a[0], b[0]) && same_bits(a[1], b[1]) && same_bits(a[2], b[2]);
 }
 
 void load(ContactLanes& lanes, int l, const Case& c) {

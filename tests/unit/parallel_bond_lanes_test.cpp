@@ -2,7 +2,6 @@
 // reproduce bit for bit, in the vectorized lanes and in those that take the scalar kernel.
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <utility>
 #include <vector>
@@ -18,6 +17,7 @@ using base::Vec3;
 using bond::BodyMotion;
 using bond::BondLanes;
 using bond::BondState;
+using test::same_bits;
 
 namespace {
 
@@ -79,6 +79,49 @@ store::BondStore store_of(std::size_t n) {
 double deviation(const Vec3& a, const Vec3& b, double scale) {
   return (a - b).norm() / std::max(b.norm(), scale);
 }
+
+// The columns of a chain of bonds for load_rows, store_rows and update_rows: bond k joins
+// particles 2k and 2k + 1; loads and indices start at values no update gives.
+struct Columns {
+  std::vector<std::uint32_t> pi, pj;
+  std::vector<Vec3> x, v, w;
+  std::vector<double> r, fn, mt, tensile, shear;
+  std::vector<Vec3> fs, mb, previous, force_i, torque_i, torque_j;
+
+  explicit Columns(const std::vector<Case>& cs) {
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      pi.push_back(static_cast<std::uint32_t>(2 * k));
+      pj.push_back(static_cast<std::uint32_t>(2 * k + 1));
+      for (const BodyMotion* b : {&cs[k].i, &cs[k].j})
+        x.push_back(b->position), v.push_back(b->velocity), w.push_back(b->angular_velocity),
+            r.push_back(b->radius);
+      fn.push_back(cs[k].state.normal_force), mt.push_back(cs[k].state.twisting_moment);
+      fs.push_back(cs[k].state.shear_force), mb.push_back(cs[k].state.bending_moment);
+      previous.push_back(cs[k].previous);
+    }
+    tensile.assign(cs.size(), -1.0), shear.assign(cs.size(), -1.0);
+    force_i.assign(cs.size(), Vec3(-7.0, -7.0, -7.0)), torque_i = force_i, torque_j = force_i;
+  }
+  bond::BondColumns view(const bond::BondConstants& k) {
+    return {pi.data(),
+            pj.data(),
+            x.data(),
+            v.data(),
+            w.data(),
+            r.data(),
+            &k,
+            fn.data(),
+            fs.data(),
+            mt.data(),
+            mb.data(),
+            previous.data(),
+            force_i.data(),
+            torque_i.data(),
+            torque_j.data(),
+            tensile.data(),
+            shear.data()};
+  }
+};
 
 }  // namespace
 
@@ -199,29 +242,9 @@ TEST_CASE("load_rows and store_rows carry a block's intact bonds through the lan
   const auto cases = random_cases(n_bonds, 5);
   const store::BondStore bonds = store_of(n_bonds);
   const bond::BondConstants constants(bonds);
-  // Two particles per bond: bond k joins particles 2k and 2k + 1.
-  std::vector<std::uint32_t> pi(n_bonds), pj(n_bonds);
-  std::vector<Vec3> x(2 * n_bonds), v(2 * n_bonds), w(2 * n_bonds);
-  std::vector<double> r(2 * n_bonds);
-  std::vector<double> fn(n_bonds), mt(n_bonds), tensile(n_bonds, -1.0), shear(n_bonds, -1.0);
-  std::vector<Vec3> fs(n_bonds), mb(n_bonds), previous(n_bonds);
+  Columns cols(cases);
+  const bond::BondColumns columns = cols.view(constants);
   const Vec3 untouched(-7.0, -7.0, -7.0);
-  std::vector<Vec3> force_i(n_bonds, untouched), torque_i(n_bonds, untouched),
-      torque_j(n_bonds, untouched);
-  for (std::size_t k = 0; k < n_bonds; ++k) {
-    const Case& c = cases[k];
-    pi[k] = static_cast<std::uint32_t>(2 * k), pj[k] = static_cast<std::uint32_t>(2 * k + 1);
-    x[pi[k]] = c.i.position, v[pi[k]] = c.i.velocity, w[pi[k]] = c.i.angular_velocity;
-    x[pj[k]] = c.j.position, v[pj[k]] = c.j.velocity, w[pj[k]] = c.j.angular_velocity;
-    r[pi[k]] = c.i.radius, r[pj[k]] = c.j.radius;
-    fn[k] = c.state.normal_force, fs[k] = c.state.shear_force, mt[k] = c.state.twisting_moment;
-    mb[k] = c.state.bending_moment, previous[k] = c.previous;
-  }
-  const bond::BondColumns columns{pi.data(),      pj.data(),       x.data(),        v.data(),
-                                  w.data(),       r.data(),        &constants,      fn.data(),
-                                  fs.data(),      mt.data(),       mb.data(),       previous.data(),
-                                  force_i.data(), torque_i.data(), torque_j.data(), tensile.data(),
-                                  shear.data()};
   const auto is_intact = [](std::size_t k) { return k >= 3 * bond::kLanes || k % 3 != 0; };
   std::size_t k = 0;
   int n_chunks = 0, n_consecutive = 0;
@@ -245,83 +268,31 @@ TEST_CASE("load_rows and store_rows carry a block's intact bonds through the lan
   for (std::size_t b = 0; b < n_bonds; ++b) {
     const Case& c = cases[b];
     if (!is_intact(b)) {
-      CHECK(fn[b] == c.state.normal_force);
-      CHECK(fs[b] == c.state.shear_force);
-      CHECK(previous[b] == c.previous);
-      CHECK(force_i[b] == untouched);
-      CHECK(tensile[b] == -1.0);
+      CHECK(cols.fn[b] == c.state.normal_force);
+      CHECK(cols.fs[b] == c.state.shear_force);
+      CHECK(cols.previous[b] == c.previous);
+      CHECK(cols.force_i[b] == untouched);
+      CHECK(cols.tensile[b] == -1.0);
       continue;
     }
     const auto kin = bond::bond_kinematics(c.i, c.j, c.previous, dt, false);
     const auto ref = bond::update_parallel_bond(bond_of(b), c.state, kin);
-    worst = std::max(
-        {worst, std::abs(fn[b] - ref.state.normal_force) / 2.0,
-         deviation(fs[b], ref.state.shear_force, 2.0),
-         std::abs(mt[b] - ref.state.twisting_moment) / 1e-3,
-         deviation(mb[b], ref.state.bending_moment, 1e-3), deviation(previous[b], kin.normal, 1.0),
-         deviation(force_i[b], ref.loads.force_i, 2.0),
-         deviation(torque_i[b], ref.loads.torque_i, 1e-3),
-         deviation(torque_j[b], ref.loads.torque_j, 1e-3),
-         std::abs(tensile[b] - ref.failure.tensile_index) /
-             std::max(std::abs(ref.failure.tensile_index), 1e-3),
-         std::abs(shear[b] - ref.failure.shear_index) / std::max(ref.failure.shear_index, 1e-3)});
+    worst = std::max({worst, std::abs(cols.fn[b] - ref.state.normal_force) / 2.0,
+                      deviation(cols.fs[b], ref.state.shear_force, 2.0),
+                      std::abs(cols.mt[b] - ref.state.twisting_moment) / 1e-3,
+                      deviation(cols.mb[b], ref.state.bending_moment, 1e-3),
+                      deviation(cols.previous[b], kin.normal, 1.0),
+                      deviation(cols.force_i[b], ref.loads.force_i, 2.0),
+                      deviation(cols.torque_i[b], ref.loads.torque_i, 1e-3),
+                      deviation(cols.torque_j[b], ref.loads.torque_j, 1e-3),
+                      std::abs(cols.tensile[b] - ref.failure.tensile_index) /
+                          std::max(std::abs(ref.failure.tensile_index), 1e-3),
+                      std::abs(cols.shear[b] - ref.failure.shear_index) /
+                          std::max(ref.failure.shear_index, 1e-3)});
   }
   INFO("worst relative deviation of a row: " << worst);
   CHECK(worst == 0.0);
 }
-
-namespace {
-
-// The columns of a chain of bonds for load_rows, store_rows and update_rows: bond k joins
-// particles 2k and 2k + 1; loads and indices start at values no update gives.
-struct Columns {
-  std::vector<std::uint32_t> pi, pj;
-  std::vector<Vec3> x, v, w;
-  std::vector<double> r, fn, mt, tensile, shear;
-  std::vector<Vec3> fs, mb, previous, force_i, torque_i, torque_j;
-
-  explicit Columns(const std::vector<Case>& cs) {
-    for (std::size_t k = 0; k < cs.size(); ++k) {
-      pi.push_back(static_cast<std::uint32_t>(2 * k));
-      pj.push_back(static_cast<std::uint32_t>(2 * k + 1));
-      for (const BodyMotion* b : {&cs[k].i, &cs[k].j})
-        x.push_back(b->position), v.push_back(b->velocity), w.push_back(b->angular_velocity),
-            r.push_back(b->radius);
-      fn.push_back(cs[k].state.normal_force), mt.push_back(cs[k].state.twisting_moment);
-      fs.push_back(cs[k].state.shear_force), mb.push_back(cs[k].state.bending_moment);
-      previous.push_back(cs[k].previous);
-    }
-    tensile.assign(cs.size(), -1.0), shear.assign(cs.size(), -1.0);
-    force_i.assign(cs.size(), Vec3(-7.0, -7.0, -7.0)), torque_i = force_i, torque_j = force_i;
-  }
-  bond::BondColumns view(const bond::BondConstants& k) {
-    return {pi.data(),
-            pj.data(),
-            x.data(),
-            v.data(),
-            w.data(),
-            r.data(),
-            &k,
-            fn.data(),
-            fs.data(),
-            mt.data(),
-            mb.data(),
-            previous.data(),
-            force_i.data(),
-            torque_i.data(),
-            torque_j.data(),
-            tensile.data(),
-            shear.data()};
-  }
-};
-
-// Equal to the last bit, the sign of a zero included.
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
-}  // namespace
 
 TEST_CASE("a run of intact bonds updated in place gives the lanes' bits", "[bond][lanes]") {
   // update_rows reads and writes the columns themselves; it must leave them exactly as

@@ -1,7 +1,6 @@
 // Verification 9: one thread and two threads give identical results, bit for bit — the default
 // specimen pulled apart by grips until bonds break, and (with tools) pressed by a moving tool.
 #include <algorithm>
-#include <cstring>
 
 #include "sim_support.h"
 #include "tool/shape.h"
@@ -37,11 +36,6 @@ std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>> ends(const sim
     if (s.particles().position[p].z() > hi - depth) b.push_back(p);
   }
   return {a, b};
-}
-
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
 void pull(sim::Simulation& s) {
