@@ -1,17 +1,20 @@
 // What the lane kernels (bond/parallel_bond_lanes, contact/hertz_mindlin_lanes) share.
 //
-// STALK_LANE_CLONES: the attribute that compiles a lane kernel twice on x86-64 with GCC, for
-// x86-64-v3 (AVX2: four doubles per register) and for the baseline (SSE2: two), the one the
-// processor supports chosen when the program loads; elsewhere nothing (one build for the
-// target). The library is built with -ffp-contract=off (lib/CMakeLists.txt), so that no clone
-// fuses a multiply–add the other does not: both give the same bits.
+// STALK_LANE_CLONES: the attribute that compiles a lane kernel three times on x86-64 with GCC,
+// for x86-64-v4 (AVX-512: eight doubles per register), x86-64-v3 (AVX2: four) and the baseline
+// (SSE2: two), the best one the processor supports chosen when the program loads; elsewhere
+// nothing (one build for the target). The library is built with -ffp-contract=off
+// (lib/CMakeLists.txt), so that no clone fuses a multiply–add another does not: all give the
+// same bits (IEEE add, multiply, divide and square root round alike at any width, and the
+// selects are exact).
 //
 // lane_cross: a × b written out as Eigen evaluates Vector3d::cross, (a_y b_z − a_z b_y,
 // a_z b_x − a_x b_z, a_x b_y − a_y b_x), so a lane gives the scalar kernels' bits.
 #pragma once
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define STALK_LANE_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define STALK_LANE_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define STALK_LANE_CLONES
 #endif
