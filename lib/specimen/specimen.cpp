@@ -159,8 +159,9 @@ void place_particles(Specimen& s) {
     const int node = s.station_node[st];
     const std::vector<Placed>& placed = section_at(node, spec.outline.scale_at(z, spec.length));
     const auto kind = node < 0 ? store::SectionKind::internode : store::SectionKind::node;
+    const double bow = spec.outline.bow_at(z, spec.length);  // the whole section moves along x
     for (const Placed& q : placed) {
-      ps.position.emplace_back(q.p.x(), q.p.y(), z);
+      ps.position.emplace_back(q.p.x() + bow, q.p.y(), z);
       ps.radius.push_back(r);
       ps.contact_radius.push_back(spec.contact_radius);
       ps.mass.push_back(spec.materials[q.material].density * mass_factor);

@@ -86,6 +86,13 @@ struct SpecimenSchemas {
         .at_most(2)
         .fallback("1")
         .doc("Outline at z = length divided by the outline at z = 0 (linear taper; 1: none).");
+    outline.number("bow", length)
+        .at_least(0)
+        .fallback("0 m")
+        .doc(
+            "Initial crookedness: every section is shifted along x by bow · sin(π z / length), "
+            "a half sine wave with this offset at mid-length and none at the ends (0: a "
+            "straight stalk). At most length / 10.");
 
     layer.text("material")
         .required()

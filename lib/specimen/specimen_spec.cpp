@@ -104,6 +104,11 @@ void check_rings_fit(const config::Reader& where, const std::string& key,
 void read_outline(const config::Reader& o, SpecimenSpec& spec) {
   spec.outline.shape = o.text("shape") == "ellipse" ? Shape::ellipse : Shape::circle;
   spec.outline.end_scale = o.number("end_scale");
+  spec.outline.bow = o.number("bow");
+  if (spec.outline.bow > spec.length / 10)
+    o.fail("bow", fmt::format("expected a bow of at most length / 10 = {} (a crooked stalk, not "
+                              "a bent one), found {}",
+                              mm(spec.length / 10), mm(spec.outline.bow)));
   if (spec.outline.shape == Shape::circle) {
     for (const char* k : {"diameter_x", "diameter_y"})
       if (o.has(k))

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,10 +30,15 @@ struct OutlineSpec {
   double diameter_x = 0.0;  ///< outer diameter along x at z = 0 (m)
   double diameter_y = 0.0;  ///< outer diameter along y at z = 0 (m)
   double end_scale = 1.0;   ///< outline at z = length over outline at z = 0 (linear taper)
+  double bow = 0.0;         ///< initial crookedness: the axis' offset along x at z = L/2 (m)
 
   /// Outline scale factor at axial position z of a specimen of length L.
   double scale_at(double z, double length) const {
     return 1.0 + (end_scale - 1.0) * (length > 0 ? z / length : 0.0);
+  }
+  /// Offset along x of the section at z: a half sine wave, e sin(π z / L), zero at both ends.
+  double bow_at(double z, double length) const {
+    return bow > 0 && length > 0 ? bow * std::sin(std::numbers::pi * z / length) : 0.0;
   }
 };
 

@@ -19,6 +19,7 @@ set:
   - "specimen.particle.contact_radius=1.2 mm"
   - "specimen.bonds.critical_normal_stress=1 MPa"
   - "specimen.bonds.critical_shear_stress=1 MPa"
+  - "specimen.outline.bow=0.5 mm"
 load_cases:
   - {data: tension, case: tension, set: ["stop.displacement=8 mm", "stop.drop_to=0.8"]}
   - {data: compress, case: compress, set: ["stop.displacement=7 mm", "stop.drop_to=0.8"]}

@@ -213,6 +213,38 @@ TEST_CASE("a rate study runs v, v/2 and v/4 and the elastic tube converges", "[l
   CHECK(fs::exists(out / "rate_study.md"));
 }
 
+TEST_CASE("a bowed tube fails in axial compression, the straight lattice does not", "[load]") {
+  // The coarse weak-bond tube of the blind tests (1.0 mm spheres, σc = τc = 1 MPa) between
+  // platens (docs/load-cases/compress.md): straight, its columns of spheres stay straight and it
+  // reaches the stop without a broken bond; with the axis bowed by 0.5 mm (1/40 of its length)
+  // it bends as it shortens, the bonds on the concave side fail and the force drops.
+  const auto run = [](const std::string& bow) {
+    loadcase::InputOverrides o;
+    o.specimen = {"particle.radius=1.0 mm", "particle.contact_radius=1.2 mm",
+                  "bonds.critical_normal_stress=1 MPa", "bonds.critical_shear_stress=1 MPa",
+                  "outline.bow=" + bow};
+    const fs::path file = fs::path(STALK_SOURCE_DIR) / "loadcases/compress.yaml";
+    loadcase::LoadCase lc =
+        loadcase::read_load_case(config::Document::load_file(file),
+                                 material::Library(std::vector<std::filesystem::path>{}), o);
+    lc.stop.displacement = 7e-3, lc.stop.drop_to = 0.8;
+    loadcase::RunControl control;
+    control.frames = false, control.plot = false;
+    return loadcase::run_load_case(lc, fresh_folder("compress-bow-" + bow), control).summary;
+  };
+  const nlohmann::json straight = run("0 mm"), bowed = run("0.5 mm");
+  INFO("straight: " << straight["derived"].dump());
+  INFO("bowed: " << bowed["derived"].dump());
+  CHECK(straight["broken_bonds"].get<int>() == 0);
+  CHECK(straight["stopped_because"].get<std::string>().find("displacement") != std::string::npos);
+  CHECK(bowed["broken_bonds"].get<int>() > 100);
+  CHECK(bowed["stopped_because"].get<std::string>().find("fell below") != std::string::npos);
+  const double peak_straight = straight["derived"]["peak_force"].get<double>();
+  const double peak_bowed = bowed["derived"]["peak_force"].get<double>();
+  CHECK(peak_bowed < 0.5 * peak_straight);
+  CHECK(bowed["derived"]["peak_displacement"].get<double>() < 5e-3);
+}
+
 TEST_CASE("the paper's step is above the loaded bound, yet the shear test keeps its energy",
           "[verification][load]") {
   // The finding of docs/load-cases/shear.md, pinned: at 1.57e-6 s (95 % of the unloaded bonds'

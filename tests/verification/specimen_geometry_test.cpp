@@ -131,3 +131,31 @@ TEST_CASE("a diaphragm closes the cavity of a circular node and bonds to the wal
     CHECK(widest < 2 * r);
   }
 }
+
+TEST_CASE("a bowed specimen is the straight one with its sections moved along x", "[geometry]") {
+  // bow e: each section is shifted by e sin(π z / L), a half wave, zero at the ends.
+  const auto straight = test::build_document(test::specimen_document("tomato_shear_80mm.yaml"));
+  const auto bowed =
+      test::build_document(test::specimen_document("tomato_shear_80mm.yaml", {"outline.bow=2 mm"}));
+  const auto &S = straight.particles, &B = bowed.particles;
+  REQUIRE(B.size() == S.size());
+  const double e = 2e-3, L = 80e-3;
+  double largest = 0.0;
+  for (std::size_t k = 0; k < S.size(); ++k) {
+    const double z = S.position[k].z();
+    CHECK(B.position[k].x() ==
+          Approx(S.position[k].x() + e * std::sin(std::numbers::pi * z / L)).margin(1e-15));
+    CHECK(B.position[k].y() == S.position[k].y());
+    CHECK(B.position[k].z() == z);
+    largest = std::max(largest, B.position[k].x() - S.position[k].x());
+  }
+  CHECK(largest == Approx(e).epsilon(1e-3));  // the middle station, z = 39 or 40.5 mm
+  // Axial neighbours move apart (by a second-order amount), neighbours within a section keep
+  // their distance: the same bonds form and no two spheres overlap.
+  REQUIRE(bowed.bonds.size() == straight.bonds.size());
+  for (std::size_t k = 0; k < straight.bonds.size(); ++k) {
+    CHECK(bowed.bonds.i[k] == straight.bonds.i[k]);
+    CHECK(bowed.bonds.j[k] == straight.bonds.j[k]);
+  }
+  check_no_overlap(bowed);
+}

@@ -1,5 +1,5 @@
 # Defect: 'outline' is a list where a map is expected.
-# expect: 'outline': expected a map with keys diameter, diameter_x, diameter_y, end_scale, shape, found a list
+# expect: 'outline': expected a map with keys bow, diameter, diameter_x, diameter_y, end_scale, shape, found a list
 # where: :8:1
 name: t
 length: 20 mm

@@ -1,5 +1,5 @@
 # Defect: --set adds a key the outline does not have; the file itself is valid.
-# expect: 'outline.colour': unknown key (valid keys here: diameter, diameter_x, diameter_y, end_scale, shape)
+# expect: 'outline.colour': unknown key (valid keys here: bow, diameter, diameter_x, diameter_y, end_scale, shape)
 # where: command line (--set outline.colour=red)
 # args: --set outline.colour=red
 name: t
