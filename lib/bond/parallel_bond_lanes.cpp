@@ -1,11 +1,11 @@
 // The lanes of parallel_bond_lanes.h. Their one loop body, update_body, is plain arithmetic (no
 // branches, no calls but sqrt); update_lanes runs it on the lanes' own arrays and update_rows on
-// the store's columns in place. Both are compiled twice by target_clones on x86-64 with GCC
-// (base/lanes.h): for x86-64-v3 (AVX2: four lanes per register) and for the baseline
-// (SSE2: two), the one the processor supports chosen when the program loads; elsewhere once,
-// for the target. The file is built with -fno-math-errno, so that sqrt vectorizes, and the
-// library with -ffp-contract=off, so that no clone fuses a multiply–add the other does not
-// (sqrt and division are correctly rounded in both): every clone gives the same bits.
+// the store's columns in place. Both are compiled three times by target_clones on x86-64 with
+// GCC (base/lanes.h): for x86-64-v4 (AVX-512: eight lanes per register), x86-64-v3 (AVX2: four)
+// and the baseline (SSE2: two), the best one the processor supports chosen when the program
+// loads; elsewhere once, for the target. The file is built with -fno-math-errno, so that sqrt
+// vectorizes, and the library with -ffp-contract=off, so that no clone fuses a multiply–add the
+// other does not (sqrt and division are correctly rounded in all): every clone gives the same bits.
 #include "bond/parallel_bond_lanes.h"
 
 #include <numbers>

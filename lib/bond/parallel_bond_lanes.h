@@ -5,9 +5,9 @@
 // Equations: those of parallel_bond.h, steps 1–4, each operation in the same order and grouping,
 // with the section constants of each bond computed once (BondConstants: kn = Sn A, ks = St A,
 // kt = St J, kb = Sn I, 1/A, 1/R, as the scalar kernel forms them). The file is built without
-// contracting multiply–adds, so each lane gives the bits of update_parallel_bond, and the AVX2
-// and the baseline versions of the kernel give the same bits: a run does not depend on the
-// processor, nor on whether its bonds went through the lanes
+// contracting multiply–adds, so each lane gives the bits of update_parallel_bond, and the
+// AVX-512, AVX2 and baseline versions of the kernel give the same bits: a run does not depend on
+// the processor, nor on whether its bonds went through the lanes
 // (tests/unit/parallel_bond_lanes_test.cpp). The spin is evaluated by its series in every
 // lane; two kinds of lane take the scalar kernel instead (needs_reference, then
 // update_lane_reference): a spin of θ ≥ 1e-3 in one step, whose Rodrigues coefficients need

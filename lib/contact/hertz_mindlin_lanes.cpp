@@ -1,6 +1,6 @@
 // The lanes of hertz_mindlin_lanes.h: one loop body in plain arithmetic (selects, no branches,
-// no calls but sqrt), compiled twice by target_clones on x86-64 with GCC (x86-64-v3 and the
-// baseline, as parallel_bond_lanes.cpp: base/lanes.h), with -fno-math-errno and
+// no calls but sqrt), compiled three times by target_clones on x86-64 with GCC (x86-64-v4,
+// x86-64-v3 and the baseline, as parallel_bond_lanes.cpp: base/lanes.h), with -fno-math-errno and
 // -fno-trapping-math, in a library built with -ffp-contract=off (lib/CMakeLists.txt).
 #include "contact/hertz_mindlin_lanes.h"
 

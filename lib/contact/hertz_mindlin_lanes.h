@@ -15,8 +15,8 @@
 //   stored energy E = 2/5 Fe δn + ½ St |δt|²  (Fe = 4/3 E* √R* δn^(3/2)),
 //   dissipated over the step  D = −½ (F_old + F)·v Δt − (E − E_old).
 // The Coulomb branch and the "no force" case are selects, not branches. The file is built
-// without errno and floating-point traps, in a library that fuses no multiply–add, so the AVX2
-// and the baseline clones give the same bits as the scalar kernel
+// without errno and floating-point traps, in a library that fuses no multiply–add, so the
+// AVX-512, AVX2 and baseline clones give the same bits as the scalar kernel
 // (tests/unit/hertz_mindlin_lanes_test.cpp).
 //
 // Parameters per lane: E*, G*, γn, γt, μs, μr of the pair (HertzMindlinPair), R*, m* (finite; 0

@@ -191,7 +191,9 @@ std::optional<std::vector<std::string>> effect_overrides(const EffectInfo& e, do
     const std::string size = circle ? "shape: circle, diameter: " + length(dx)
                                     : fmt::format("shape: ellipse, diameter_x: {}, diameter_y: {}",
                                                   length(dx), length(dy));
-    out.push_back(fmt::format("specimen.outline={{{}, end_scale: {:.10g}}}", size, end));
+    // The whole outline map is replaced: what the effect leaves alone (the bow) is written too.
+    out.push_back(fmt::format("specimen.outline={{{}, end_scale: {:.10g}, bow: {}}}", size, end,
+                              length(o.bow)));
     return out;
   }
   throw std::logic_error("effect without overrides: " + name);

@@ -109,6 +109,17 @@ void read_outline(const config::Reader& o, SpecimenSpec& spec) {
     o.fail("bow", fmt::format("expected a bow of at most length / 10 = {} (a crooked stalk, not "
                               "a bent one), found {}",
                               mm(spec.length / 10), mm(spec.outline.bow)));
+  // Consecutive stations (2r apart along z) are offset by at most e π 2r / L along x; their
+  // axial neighbours stay bonded while √((2r)² + Δx²) < 2 r_c (theory §2).
+  const double r = spec.particle_radius, rc = spec.contact_radius * (1 - 1e-6);
+  if (rc > r) {
+    const double largest = spec.length * std::sqrt(rc * rc - r * r) / (std::numbers::pi * r);
+    if (spec.outline.bow > largest)
+      o.fail("bow", fmt::format("expected a bow of at most {} for particles of radius {} and "
+                                "contact radius {} (beyond it the axial neighbours of "
+                                "consecutive stations no longer bond), found {}",
+                                mm(largest), mm(r), mm(spec.contact_radius), mm(spec.outline.bow)));
+  }
   if (spec.outline.shape == Shape::circle) {
     for (const char* k : {"diameter_x", "diameter_y"})
       if (o.has(k))

@@ -1,8 +1,8 @@
 # The diagnosis of the blind tests (specimens/blind/): a coarse tomato model (particle radius
 # 1 mm) with weak bonds (σc = τc = 1 MPa) and its axis bowed by 0.5 mm, so that tension and
 # axial compression fail within a few millimetres and the curve up to its peak is compared (a
-# straight lattice does not fail in axial compression: docs/load-cases/compress.md). The onset of non-linearity is left
-# out: in brittle tension it is the peak itself. The machine's stops lie well past the peaks,
+# straight lattice does not fail in axial compression: docs/load-cases/compress.md). The onset
+# of non-linearity is left out: in brittle tension it is the peak itself. The machine's stops lie well past the peaks,
 # which the force's fall ends (stop.drop_to), so that a fixture compliance in series never
 # hides a peak behind the stop. `stalk blind-test` replaces its dataset with each generated
 # one; on its own it runs against the tutorial's example dataset.

@@ -205,6 +205,17 @@ TEST_CASE("every effect at strength zero is the base model", "[diagnose]") {
   sp.nodes.clear();
   CHECK_FALSE(effect_overrides(*find_effect("node_at_load"), 1.0, base, why));
   CHECK(why == "the specimen has no node");
+  // The outline effects replace the whole outline map, so they carry what they leave alone.
+  sp.outline.bow = 0.5e-3;
+  const auto tapered = effect_overrides(*find_effect("taper"), 0.1, base, why);
+  CHECK(tapered->front() ==
+        "specimen.outline={shape: circle, diameter: 10 mm, end_scale: 0.9, "
+        "bow: 0.5 mm}");
+  const auto flat = effect_overrides(*find_effect("ellipticity"), 0.1, base, why);
+  CHECK(flat->front() ==
+        "specimen.outline={shape: ellipse, diameter_x: 11.11111111 mm, "
+        "diameter_y: 9 mm, end_scale: 1, bow: 0.5 mm}");
+  sp.outline.bow = 0.0;
   const auto fibres = effect_overrides(*find_effect("anisotropy"), 0.5, base, why);
   CHECK(fibres->front() == "specimen.bonds.anisotropy={stiffness_ratio: 1.5, strength_ratio: 1.5}");
   // Moisture: the case's mean content against the calibration cases', sensitivity k₀ + s.

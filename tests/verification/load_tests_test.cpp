@@ -235,6 +235,8 @@ TEST_CASE("a bowed tube fails in axial compression, the straight lattice does no
   const nlohmann::json straight = run("0 mm"), bowed = run("0.5 mm");
   INFO("straight: " << straight["derived"].dump());
   INFO("bowed: " << bowed["derived"].dump());
+  CHECK(straight["status"].get<std::string>() == "finished");
+  CHECK(bowed["status"].get<std::string>() == "finished");
   CHECK(straight["broken_bonds"].get<int>() == 0);
   CHECK(straight["stopped_because"].get<std::string>().find("displacement") != std::string::npos);
   CHECK(bowed["broken_bonds"].get<int>() > 100);

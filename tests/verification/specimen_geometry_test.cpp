@@ -150,8 +150,8 @@ TEST_CASE("a bowed specimen is the straight one with its sections moved along x"
     largest = std::max(largest, B.position[k].x() - S.position[k].x());
   }
   CHECK(largest == Approx(e).epsilon(1e-3));  // the middle station, z = 39 or 40.5 mm
-  // Axial neighbours move apart (by a second-order amount), neighbours within a section keep
-  // their distance: the same bonds form and no two spheres overlap.
+  // Neighbours within a section keep their distance and consecutive stations stay 2r apart
+  // along z: for this circle (r_c = 1.2 r) the same bonds form, and no two spheres overlap.
   REQUIRE(bowed.bonds.size() == straight.bonds.size());
   for (std::size_t k = 0; k < straight.bonds.size(); ++k) {
     CHECK(bowed.bonds.i[k] == straight.bonds.i[k]);
