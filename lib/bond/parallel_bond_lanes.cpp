@@ -4,8 +4,9 @@
 // GCC (base/lanes.h): for x86-64-v4 (AVX-512: eight lanes per register), x86-64-v3 (AVX2: four)
 // and the baseline (SSE2: two), the best one the processor supports chosen when the program
 // loads; elsewhere once, for the target. The file is built with -fno-math-errno, so that sqrt
-// vectorizes, and the library with -ffp-contract=off, so that no clone fuses a multiply–add the
-// other does not (sqrt and division are correctly rounded in all): every clone gives the same bits.
+// vectorizes, and the library with -ffp-contract=off, so that no clone fuses a multiply–add
+// another does not (sqrt and division are correctly rounded in all): every clone gives the same
+// bits.
 #include "bond/parallel_bond_lanes.h"
 
 #include <numbers>

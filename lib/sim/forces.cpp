@@ -3,7 +3,6 @@
 // ascending order. See simulation.h.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "bond/parallel_bond.h"
 #include "contact/hertz_mindlin.h"
@@ -15,7 +14,6 @@ namespace stalk::sim {
 
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kSideSign[2] = {1.0, -1.0};  // a pair's force on i, on j
 
 /// 8/15 E* √R* δ^(5/2) + ½ St |δt|² = 2/5 Fn,elastic δ + ½ St |δt|²: the energy a
@@ -138,13 +136,9 @@ double Simulation::break_bond(std::size_t k, bond::FailureMode mode) {
 void Simulation::damped_bond_block(std::size_t blk, std::size_t begin, std::size_t end) {
   const double zeta = settings_.bond_damping;
   const auto body = [&](std::uint32_t p) {
-    const bool driven = motion_.driver[p] >= 0;  // masses serve only the dashpots
-    return bond::BodyMotion{particles_.position[p],
-                            motion_.velocity[p],
-                            motion_.angular_velocity[p],
-                            particles_.radius[p],
-                            driven ? kInfinity : 1.0 / motion_.inverse_mass[p],
-                            driven ? kInfinity : 1.0 / motion_.inverse_inertia[p]};
+    return bond::BodyMotion{
+        particles_.position[p], motion_.velocity[p], motion_.angular_velocity[p],
+        particles_.radius[p],   dashpot_mass(p),     dashpot_inertia(p)};
   };
   double released = 0.0, damped = 0.0;
   std::int64_t n_broken = 0;
@@ -249,7 +243,7 @@ void Simulation::load_contact_lanes(contact::ContactLanes& lanes, int n,
     ContactLanes::set_row(lanes.wi, l, motion_.angular_velocity[i]);
     ContactLanes::set_row(lanes.wj, l, motion_.angular_velocity[j]);
     // Two driven particles have no finite reduced mass: no dashpot acts between them.
-    const double m_star = contact::effective(contact_mass(i), contact_mass(j));
+    const double m_star = contact::effective(dashpot_mass(i), dashpot_mass(j));
     lanes.m_star[l] = std::isinf(m_star) ? 0.0 : m_star;
     lanes.r_star[l] = contact::effective(lanes.ri[l], lanes.rj[l]);
     lanes.load_pair(l, materials_.pair(particles_.material[i], particles_.material[j]));
@@ -298,7 +292,7 @@ void Simulation::tool_contact_block(std::size_t blk, std::size_t begin, std::siz
     const Vec3& w = motion_.angular_velocity[p];
     const Vec3 v = motion_.velocity[p] + w.cross(arm) - tool.velocity_at(point);
     const auto& pair = materials_.pair(particles_.material[p], tool.material());
-    const double m = contact_mass(p);
+    const double m = dashpot_mass(p);
     // A driven particle against a tool: both infinitely heavy, no dashpot can act.
     contact::ContactKinematics kin{r, std::isinf(m) ? 0.0 : m, overlap, n, v};
     contact::ContactState state{tool_contacts_.tangential_spring[k]};

@@ -137,10 +137,15 @@ class Simulation {
   /// Bond k fails in the state its columns now hold: its loads are dropped and broke_[k] set
   /// (finish_interactions marks it broken); returns the energy its springs held, J.
   double break_bond(std::size_t k, bond::FailureMode mode);
-  /// The mass a contact's dashpot sees: the particle's, infinite while a grip drives it.
-  double contact_mass(std::uint32_t p) const {
+  /// The mass and moment of inertia a dashpot (contact or bond damping) sees: the particle's,
+  /// infinite while a grip drives it.
+  double dashpot_mass(std::uint32_t p) const {
     return motion_.driver[p] >= 0 ? std::numeric_limits<double>::infinity()
                                   : 1.0 / motion_.inverse_mass[p];
+  }
+  double dashpot_inertia(std::uint32_t p) const {
+    return motion_.driver[p] >= 0 ? std::numeric_limits<double>::infinity()
+                                  : 1.0 / motion_.inverse_inertia[p];
   }
   void contact_block(std::size_t block, std::size_t begin, std::size_t end);
   /// The lanes' gathers of the touching rows row[0..n) (their d and radii already loaded), and

@@ -92,7 +92,8 @@ struct SpecimenSchemas {
         .doc(
             "Initial crookedness: every section is shifted along x by bow · sin(π z / length), "
             "a half sine wave with this offset at mid-length and none at the ends (0: a "
-            "straight stalk). At most length / 10.");
+            "straight stalk). At most length / 10, and at most length · √(rc² − r²) / (π r), so "
+            "that the axial neighbours of consecutive stations still bond.");
 
     layer.text("material")
         .required()

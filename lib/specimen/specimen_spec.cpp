@@ -110,7 +110,8 @@ void read_outline(const config::Reader& o, SpecimenSpec& spec) {
                               "a bent one), found {}",
                               mm(spec.length / 10), mm(spec.outline.bow)));
   // Consecutive stations (2r apart along z) are offset by at most e π 2r / L along x; their
-  // axial neighbours stay bonded while √((2r)² + Δx²) < 2 r_c (theory §2).
+  // axial neighbours stay bonded while √((2r)² + Δx²) < 2 r_c (theory §2); r_c is taken a
+  // millionth short, so that the bound keeps clear of the builder's bond tolerance.
   const double r = spec.particle_radius, rc = spec.contact_radius * (1 - 1e-6);
   if (rc > r) {
     const double largest = spec.length * std::sqrt(rc * rc - r * r) / (std::numbers::pi * r);
