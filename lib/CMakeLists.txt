@@ -40,3 +40,18 @@ set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/bond/parallel_bond_lane
 set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/contact/hertz_mindlin_lanes.cpp"
                             PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 add_library(stalk::lib ALIAS stalk_lib)
+
+# The lane kernels once more per instruction-set level, each built for that level alone
+# (base/lanes.h, STALK_LANE_ARCH), with the source options above: tests/lanes links each in place of
+# the library's clones, so that every clone is tested against the scalar kernels wherever the
+# processor can run it, not only the one the loader picks.
+if(STALK_BUILD_TESTS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  foreach(level IN ITEMS x86-64-v4 x86-64-v3 x86-64)
+    add_library(stalk_lanes_${level} OBJECT "${CMAKE_CURRENT_SOURCE_DIR}/bond/parallel_bond_lanes.cpp"
+                                            "${CMAKE_CURRENT_SOURCE_DIR}/contact/hertz_mindlin_lanes.cpp")
+    target_compile_definitions(stalk_lanes_${level} PRIVATE STALK_LANE_ARCH="${level}")
+    # The library's public options (-ffp-contract=off, OpenMP's simd, Eigen, the includes).
+    target_link_libraries(stalk_lanes_${level} PRIVATE stalk_lib stalk_warnings)
+  endforeach()
+endif()
