@@ -41,17 +41,21 @@ set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/contact/hertz_mindlin_l
                             PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 add_library(stalk::lib ALIAS stalk_lib)
 
-# The lane kernels once more per instruction-set level, each built for that level alone
-# (base/lanes.h, STALK_LANE_ARCH), with the source options above: tests/lanes links each in place of
-# the library's clones, so that every clone is tested against the scalar kernels wherever the
+# The lane kernels once more per clone, each built alone as that clone is (base/lanes.h,
+# STALK_LANE_ALONE), with the source options above: tests/lanes links each in place of the
+# library's clones, so that every clone is tested against the scalar kernels wherever the
 # processor can run it, not only the one the loader picks.
 if(STALK_BUILD_TESTS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
    AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  foreach(level IN ITEMS x86-64-v4 x86-64-v3 x86-64)
-    add_library(stalk_lanes_${level} OBJECT "${CMAKE_CURRENT_SOURCE_DIR}/bond/parallel_bond_lanes.cpp"
-                                            "${CMAKE_CURRENT_SOURCE_DIR}/contact/hertz_mindlin_lanes.cpp")
-    target_compile_definitions(stalk_lanes_${level} PRIVATE STALK_LANE_ARCH="${level}")
+  foreach(clone IN ITEMS x86-64-v4 x86-64-v3 default)
+    add_library(stalk_lanes_${clone} OBJECT
+                "${CMAKE_CURRENT_SOURCE_DIR}/bond/parallel_bond_lanes.cpp"
+                "${CMAKE_CURRENT_SOURCE_DIR}/contact/hertz_mindlin_lanes.cpp")
+    target_compile_definitions(stalk_lanes_${clone} PRIVATE STALK_LANE_ALONE)
+    if(NOT clone STREQUAL "default")
+      target_compile_definitions(stalk_lanes_${clone} PRIVATE STALK_LANE_ARCH="${clone}")
+    endif()
     # The library's public options (-ffp-contract=off, OpenMP's simd, Eigen, the includes).
-    target_link_libraries(stalk_lanes_${level} PRIVATE stalk_lib stalk_warnings)
+    target_link_libraries(stalk_lanes_${clone} PRIVATE stalk_lib stalk_warnings)
   endforeach()
 endif()

@@ -31,18 +31,21 @@ add_test(NAME docs.verification_table_is_measured
 set_tests_properties(docs.verification_table_is_measured PROPERTIES
                      FIXTURES_REQUIRED "verification_results;verification_clean")
 
-# Every clone of the lane kernels against the scalar kernels, not only the one this processor
+# Every clone of the lane kernels against the scalar kernels, not only the one the loader
 # picks (tests/lanes/lanes_main.cpp).
-foreach(level IN ITEMS x86-64-v4 x86-64-v3 x86-64)
-  if(TARGET stalk_lanes_${level})
-    add_executable(stalk_lane_tests_${level} lanes/lanes_main.cpp unit/parallel_bond_lanes_test.cpp
-                   unit/hertz_mindlin_lanes_test.cpp $<TARGET_OBJECTS:stalk_lanes_${level}>)
-    target_include_directories(stalk_lane_tests_${level} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-    target_link_libraries(stalk_lane_tests_${level} PRIVATE stalk::lib Catch2::Catch2 stalk_warnings)
-    target_compile_definitions(stalk_lane_tests_${level} PRIVATE
-      STALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STALK_LANE_ARCH="${level}")
-    add_test(NAME lanes.${level}_kernels_give_the_scalar_bits COMMAND stalk_lane_tests_${level})
-    set_tests_properties(lanes.${level}_kernels_give_the_scalar_bits PROPERTIES SKIP_RETURN_CODE 77)
+foreach(clone IN ITEMS x86-64-v4 x86-64-v3 default)
+  if(TARGET stalk_lanes_${clone})
+    add_executable(stalk_lane_tests_${clone} lanes/lanes_main.cpp
+                   unit/parallel_bond_lanes_test.cpp unit/hertz_mindlin_lanes_test.cpp
+                   $<TARGET_OBJECTS:stalk_lanes_${clone}>)
+    target_include_directories(stalk_lane_tests_${clone} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(stalk_lane_tests_${clone} PRIVATE stalk::lib Catch2::Catch2
+                                                            stalk_warnings)
+    target_compile_definitions(stalk_lane_tests_${clone} PRIVATE
+      STALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STALK_LANE_CLONE="${clone}")
+    add_test(NAME lanes.${clone}_clone_gives_the_scalar_bits COMMAND stalk_lane_tests_${clone})
+    set_tests_properties(lanes.${clone}_clone_gives_the_scalar_bits PROPERTIES
+                         SKIP_RETURN_CODE 77)
   endif()
 endforeach()
 

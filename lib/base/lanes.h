@@ -6,16 +6,19 @@
 // nothing (one build for the target). The library is built with -ffp-contract=off
 // (lib/CMakeLists.txt), so that no clone fuses a multiply–add another does not: all give the
 // same bits (IEEE add, multiply, divide and square root round alike at any width, and the
-// selects are exact). A build that defines STALK_LANE_ARCH (an -march name) compiles the
-// kernels once, for that level only: the tests build each level so, so that every clone is
-// checked on any processor that can run it (tests/lanes/).
+// selects are exact). A build that defines STALK_LANE_ALONE compiles the kernels once, as one
+// clone is compiled: for the level STALK_LANE_ARCH names (an -march name), or without it for
+// the command line's target, as the "default" clone. The tests build each level so, and check
+// every clone on any processor that can run it (tests/lanes/).
 //
 // lane_cross: a × b written out as Eigen evaluates Vector3d::cross, (a_y b_z − a_z b_y,
 // a_z b_x − a_x b_z, a_x b_y − a_y b_x), so a lane gives the scalar kernels' bits.
 #pragma once
 
-#if defined(STALK_LANE_ARCH)
+#if defined(STALK_LANE_ALONE) && defined(STALK_LANE_ARCH)
 #define STALK_LANE_CLONES __attribute__((target("arch=" STALK_LANE_ARCH)))
+#elif defined(STALK_LANE_ALONE)
+#define STALK_LANE_CLONES
 #elif defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define STALK_LANE_CLONES \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))

@@ -1,6 +1,7 @@
 // Verification 6: a straight chain of bonded spheres is a beam with E = Sn·L, G = St·L,
 // A = πR², I = πR⁴/4 (DESIGN §6). Cantilever and three-point bending against Timoshenko's
-// deflections, and the axial wave speed √(E/ρ) of the fixed–free chain.
+// deflections, the axial wave speed √(E/ρ) of the fixed–free chain, and a bowed chain pressed
+// along its chord against the imperfect column's deflection and Southwell's line.
 #include <cmath>
 #include <numbers>
 
@@ -81,42 +82,48 @@ TEST_CASE("A bonded chain in three-point bending deflects as a Timoshenko beam",
 // A pinned-pinned column bowed by e sin(πx/ℓ), bonds unstressed on the bowed axis, pressed
 // along its chord: its midspan deflection is e/(1 − P/P_cr) (Timoshenko & Gere, *Theory of
 // Elastic Stability*, 1961, §1.12), with Engesser's P_cr = P_e/(1 + P_e/GA) and P_e = π²EI/ℓ²
-// (ibid. §2.17; the bond's shear force acts across the chord, as in Engesser's derivation):
-// the load that holds a deflection δ is P_cr (1 − e/δ). Southwell's plot of (δ − e)/P against δ − e
-// is then a line of slope 1/P_cr and intercept e/P_cr.
+// (ibid. §2.17): the bond's shear force acts across the chord, P y′ as in Engesser's
+// derivation, not across the spheres' rotated frames (Haringx). So the load that holds a
+// deflection δ is P_cr (1 − e/δ), and Southwell's plot of (δ − e)/P against δ − e is a line of
+// slope 1/P_cr and intercept e/P_cr. The chain's shear stiffness is made low (P_e/GA = 0.69),
+// so that the shear term counts: plain P_e is 69 % off, Haringx's P_cr 15 %.
 TEST_CASE("A bowed bonded chain pressed along its chord follows Southwell's line",
           "[verification][beam]") {
+  constexpr double kSoftSt = 1e8;
   const double span = kBonds * kL, bow = span / 500;
   SystemBuilder b;
   for (int k = 0; k <= kBonds; ++k)
     b.add({k * kL, bow * std::sin(std::numbers::pi * k / kBonds), 0}, kR);
   for (int k = 0; k < kBonds; ++k)
-    b.bond(static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k + 1), kR, kSn, kSt);
+    b.bond(static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k + 1), kR, kSn, kSoftSt);
   sim::Settings s;
   s.local_damping = 0.7;
   s.bonded_pairs_contact = false;  // the pressed spheres overlap: Hertz would stiffen the chain
   auto sim = make_simulation(std::move(b), two_materials(), s);
   sim.add_grip("left pin", {0}, Vec3::Zero(), false);
   const int right = sim.add_grip("right pin", {kBonds}, Vec3::Zero(), false);
-  const Beam beam;
+  sim::Grip& pin = sim.grips()[static_cast<std::size_t>(right)];
+  const Beam beam{.G = kSoftSt * kL};
   const double euler = std::numbers::pi * std::numbers::pi * beam.E * beam.I / (span * span);
   const double critical = euler / (1 + euler / (beam.G * beam.A));
   const std::uint32_t mid = kBonds / 2;
 
-  // The right pin moves along the chord in small steps; after each the chain settles.
+  // The right pin moves along the chord in small steps; after each the chain settles. A chain
+  // softer than the theory would never reach 0.8 P_cr: the count of steps is capped.
   const double increment = 2e-6, speed = 1e-3;
   const auto steps = static_cast<std::int64_t>(increment / speed / sim.time_step());
-  std::vector<double> load, extra;  // P and δ − e at each settled state
-  double worst = 0;                 // largest error of P against P_cr (1 − e/δ)
+  std::vector<double> load, bow_growth;  // P and δ − e at each settled state
+  double worst = 0;                      // largest error of P against P_cr (1 − e/δ)
   while (load.empty() || load.back() < 0.8 * critical) {
-    sim.grips()[static_cast<std::size_t>(right)].velocity = {-speed, 0, 0};
+    REQUIRE(load.size() < 60);
+    pin.velocity = {-speed, 0, 0};
     sim.run(steps);
-    sim.grips()[static_cast<std::size_t>(right)].velocity = Vec3::Zero();
+    pin.velocity = Vec3::Zero();
     const double deflection = settle(sim, mid);
-    const double force = sim.grips()[static_cast<std::size_t>(right)].reaction.x();
+    const double force = pin.reaction.x();
     REQUIRE(force > 0);
     load.push_back(force);
-    extra.push_back(deflection - bow);
+    bow_growth.push_back(deflection - bow);
     const double expected = critical * (1 - bow / deflection);
     worst = std::max(worst, std::abs(force - expected) / force);
   }
@@ -128,7 +135,7 @@ TEST_CASE("A bowed bonded chain pressed along its chord follows Southwell's line
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   const auto n = static_cast<double>(load.size());
   for (std::size_t k = 0; k < load.size(); ++k) {
-    const double x = extra[k], y = extra[k] / load[k];
+    const double x = bow_growth[k], y = bow_growth[k] / load[k];
     sx += x, sy += y, sxx += x * x, sxy += x * y;
   }
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
