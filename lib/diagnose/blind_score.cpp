@@ -34,6 +34,20 @@ std::string percent(const Rate& r) {
   return r.total > 0 ? fmt::format("{:.0f} % ({}/{})", 100 * r.value(), r.hits, r.total) : "—";
 }
 
+/// "mean % (median %), n datasets", or "—" with none.
+std::string closure_text(const BlindScore& s) {
+  if (s.closure_n == 0) return "—";
+  return fmt::format("{:.0f} % ({:.0f} %), {} datasets", 100 * s.closure_ratio,
+                     100 * s.closure_ratio_median, s.closure_n);
+}
+
+/// "recalibrated % (linear %), n datasets", or "—" with none.
+std::string strength_text(const BlindScore& s) {
+  if (s.strength_n == 0) return "—";
+  return fmt::format("{:.0f} % ({:.0f} %), {} datasets", 100 * s.strength_error,
+                     100 * s.linear_strength_error, s.strength_n);
+}
+
 }  // namespace
 
 BlindScore score_blind_test(const BlindTest& b, const BlindResult& r) {
@@ -177,25 +191,25 @@ nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindS
 }
 
 std::string score_lines(const BlindTest& b, const BlindScore& s) {
-  const auto mark = [](bool met) { return met ? "met" : "NOT met"; };
+  // A target with no dataset to score (a run of nulls alone has no effect dataset) is neither
+  // met nor missed.
+  const auto mark = [](int scored, bool met) {
+    return scored == 0 ? "nothing to score" : met ? "met" : "NOT met";
+  };
   std::string t;
   t += fmt::format("  top-1 {} (target {:.0f} %, {})\n", percent(s.top1), 100 * b.targets.top1,
-                   mark(s.top1_met));
+                   mark(s.top1.total, s.top1_met));
   t += fmt::format("  top-3 {} (target {:.0f} %, {})\n", percent(s.top3), 100 * b.targets.top3,
-                   mark(s.top3_met));
+                   mark(s.top3.total, s.top3_met));
   t += fmt::format("  named by the verdict {}\n", percent(s.named));
   t += fmt::format("  null false positives {} (target at most {:.0f} %, {})\n",
                    percent(s.null_false_positive), 100 * b.targets.null_false_positive,
-                   mark(s.null_met));
+                   mark(s.null_false_positive.total, s.null_met));
   t += fmt::format("  unexplained recall {}, outside truths named as an effect {}\n",
                    percent(s.unexplained), percent(s.outside_named));
-  t += fmt::format(
-      "  closure over the oracle's {:.0f} % mean, {:.0f} % median over {} (target {:.0f} %, "
-      "{})\n",
-      100 * s.closure_ratio, 100 * s.closure_ratio_median, s.closure_n,
-      100 * b.targets.closure_ratio, mark(s.closure_met));
-  t += fmt::format("  strength error {:.0f} % recalibrated, {:.0f} % linear (median of {})",
-                   100 * s.strength_error, 100 * s.linear_strength_error, s.strength_n);
+  t += fmt::format("  closure over the oracle's {} (target {:.0f} %, {})\n", closure_text(s),
+                   100 * b.targets.closure_ratio, mark(s.closure_n, s.closure_met));
+  t += fmt::format("  strength error, recalibrated (linear), median {}", strength_text(s));
   return t;
 }
 
@@ -233,14 +247,9 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
       fmt::format("≤ {:.0f} %", 100 * b.targets.null_false_positive));
   row("unexplained recall (outside truths)", percent(s.unexplained), "");
   row("outside truths named as an effect", percent(s.outside_named), "");
-  row("closure over the oracle's, mean (median)",
-      fmt::format("{:.0f} % ({:.0f} %), {} datasets", 100 * s.closure_ratio,
-                  100 * s.closure_ratio_median, s.closure_n),
+  row("closure over the oracle's, mean (median)", closure_text(s),
       fmt::format("≥ {:.0f} %", 100 * b.targets.closure_ratio));
-  row("strength error, recalibrated (linear), median",
-      fmt::format("{:.0f} % ({:.0f} %), {} datasets", 100 * s.strength_error,
-                  100 * s.linear_strength_error, s.strength_n),
-      "");
+  row("strength error, recalibrated (linear), median", strength_text(s), "");
   md +=
       "\nPer level (every effect dataset):\n\n| level (SD) | top-1 | top-3 | named "
       "|\n|---|---|---|---|\n";

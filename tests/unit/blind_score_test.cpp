@@ -173,5 +173,27 @@ TEST_CASE("the score of outcomes counted by hand", "[blind]") {
         std::vector<std::vector<int>>{{1, 1, 0, 0}, {0, 0, 1, 1}, {1, 0, 1, 0}, {0, 0, 0, 1}});
 }
 
+TEST_CASE("a blind test of nulls alone scores no effect target as missed", "[blind]") {
+  BlindTest b;
+  BlindResult r;
+  for (int k = 0; k < 2; ++k) {
+    TruthLabel l;
+    l.id = "D" + std::to_string(k + 1), l.kind = "null";
+    r.labels.push_back(l);
+    BlindOutcome o;
+    o.id = l.id, o.ranking = {"a"}, o.verdict = "consistent";
+    r.outcomes.push_back(o);
+  }
+  const BlindScore s = score_blind_test(b, r);
+  CHECK(s.null_met);
+  const std::string lines = score_lines(b, s);
+  CHECK(lines.find("NOT met") == std::string::npos);
+  CHECK(lines.find("top-1 — (target 80 %, nothing to score)") != std::string::npos);
+  CHECK(lines.find("null false positives 0 % (0/2) (target at most 10 %, met)") !=
+        std::string::npos);
+  CHECK(lines.find("closure over the oracle's — (target 70 %, nothing to score)") !=
+        std::string::npos);
+}
+
 }  // namespace
 }  // namespace stalk::test
