@@ -34,6 +34,11 @@ std::string percent(const Rate& r) {
   return r.total > 0 ? fmt::format("{:.0f} % ({}/{})", 100 * r.value(), r.hits, r.total) : "—";
 }
 
+/// One closure in percent, or "—" where there was no gap above the noise floor to close.
+std::string closure_cell(double closure) {
+  return std::isfinite(closure) ? fmt::format("{:.0f} %", 100 * closure) : "—";
+}
+
 /// "mean % (median %), n datasets", or "—" with none.
 std::string closure_text(const BlindScore& s) {
   if (s.closure_n == 0) return "—";
@@ -299,12 +304,12 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
         o.ranking.begin(), o.ranking.begin() + std::min<std::ptrdiff_t>(3, o.ranking.size()));
     md += fmt::format(
         "| [{0}](diagnoses/{0}/report.md) | {1} | {2} | {3} | {4} | {5} | {6:.1f} → {7:.1f} ({8}) "
-        "| {9:.0f} % | {10} | {11} |\n",
+        "| {9} | {10} | {11} |\n",
         l.id, truth_name(l),
         l.kind == "null" ? "" : fmt::format("{:.3g}{}", l.level, l.clamped ? " (clamped)" : ""),
         l.kind == "null" ? "" : fmt::format("{:.4g}", l.strength), fmt::join(top, ", "),
         o.named.empty() ? o.verdict : o.verdict + ": " + o.named, o.chi2_base, o.chi2_final, o.n,
-        100 * o.closure, o.oracle ? fmt::format("{:.0f} %", 100 * o.oracle_closure) : "",
+        closure_cell(o.closure), o.oracle ? closure_cell(o.oracle_closure) : "",
         o.oracle ? fmt::format("{:.4g}", o.oracle_strength) : "");
   }
   std::filesystem::create_directories(out);

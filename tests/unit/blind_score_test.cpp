@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 
 #include "base/sha256.h"
 #include "base/splitmix.h"
@@ -182,6 +183,7 @@ TEST_CASE("a blind test of nulls alone scores no effect target as missed", "[bli
     r.labels.push_back(l);
     BlindOutcome o;
     o.id = l.id, o.ranking = {"a"}, o.verdict = "consistent";
+    o.closure = k == 0 ? 0.95 : std::nan("");  // the second had no gap above the noise floor
     r.outcomes.push_back(o);
   }
   const BlindScore s = score_blind_test(b, r);
@@ -193,6 +195,13 @@ TEST_CASE("a blind test of nulls alone scores no effect target as missed", "[bli
         std::string::npos);
   CHECK(lines.find("closure over the oracle's — (target 70 %, nothing to score)") !=
         std::string::npos);
+  const auto dir = fresh_folder("blind-nulls");
+  write_blind_report(b, r, s, dir);
+  std::ifstream in(dir / "report.md");
+  const std::string md{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  CHECK(md.find("| 95 % |") != std::string::npos);
+  CHECK(md.find("nan") == std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
