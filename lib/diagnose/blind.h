@@ -13,6 +13,7 @@
 //     strength_cv: 0.08                         # its own σc, τc
 //     noise: 0.003                              # force noise SD, a fraction of the peak
 //     toe: 0.1 mm                               # mean seating toe
+//     bow_sd: 0.1 mm                            # each specimen's own crookedness
 //   effects: [fixture_compliance, weak_interface]   # truths in the diagnosis' library
 //   outside: [taper]                                # truths the diagnosis' effects lack
 //   levels: [1, 2, 4]                               # strengths, in replicate SDs of the
@@ -48,6 +49,8 @@ struct TruthSettings {
   double noise = 0.003;            ///< SD of the force noise on every row, fraction of F_peak
   double toe = 0.0;         ///< mean seating toe t̄ (m); each specimen's t ~ U(t̄/2, 3t̄/2)
   double toe_force = 0.05;  ///< F_t of the toe, fraction of F_peak
+  /// SD of the specimens' bow (m): each e = |e₀ + sd ξ|, at most e₀ + 3 sd, e₀ the model's.
+  double bow_sd = 0.0;
   /// Per diagnosis load case, the mean and SD of the specimens' moisture content (empty: none).
   std::vector<double> moisture, moisture_sd;
 };
@@ -115,6 +118,10 @@ SealedSet make_truth_datasets(const BlindTest& b, const material::Library& libra
 /// on the column basis and rank rule of the diagnosis' own pseudo_inverse (attribution.h), so
 /// a rank-deficient J is allowed. Its norm is a truth's level (theory §24.2).
 Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j);
+
+/// A truth specimen's bow about the model's e₀ (m) with scatter sd at the normal deviate ξ:
+/// |e₀ + sd ξ| (a bow toward −x is the same specimen mirrored), at most e₀ + 3 sd.
+double specimen_bow(double e0, double sd, double xi);
 
 /// What the lab records of a simulated curve: δ' = δ + c F + t (1 − e^{−F⁺/F_t}) (a fixture
 /// compliance c, a seating toe t with F_t = toe_force · F_peak), rows that spring back

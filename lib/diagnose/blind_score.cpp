@@ -230,10 +230,12 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
       "The truth model: the diagnosis' base model with `{}`; specimen scatter: diameter CV "
       "{:.3g}, bond stiffness CV {:.3g} and strength CV {:.3g} between specimens, bond "
       "stiffness ±{:.3g} within one; seating toe {:.3g} mm mean (F_t {:.3g} of the peak); "
-      "force noise SD {:.3g} of the peak.\n\n",
+      "force noise SD {:.3g} of the peak{}.\n\n",
       fmt::join(b.truth.set, "`, `"), b.truth.diameter_cv, b.truth.stiffness_cv,
       b.truth.strength_cv, b.truth.stiffness_scatter, 1e3 * b.truth.toe, b.truth.toe_force,
-      b.truth.noise);
+      b.truth.noise,
+      b.truth.bow_sd > 0 ? fmt::format("; bow SD {:.3g} mm about the model's", 1e3 * b.truth.bow_sd)
+                         : "");
   md += fmt::format(
       "The diagnosis' base model was first calibrated to the null calibration dataset "
       "(truth/calibration, its own specimens): χ² {:.1f} → {:.1f} over {} rows "

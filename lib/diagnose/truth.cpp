@@ -56,6 +56,7 @@ struct TruthModel {
   Diagnosis d;
   std::vector<double> diameter;  ///< per load case, D₀ (m)
   std::vector<double> stop;      ///< per load case, the machine's stop displacement (m, 0: none)
+  std::vector<double> bow;       ///< per load case, e₀ (m; read only with truth.bow_sd > 0)
   /// Per load case, the value and SI unit of each of kStiffnessKeys then kStrengthKeys.
   std::vector<std::vector<std::pair<double, std::string>>> bonds;
   /// The mean moisture content over the calibration load cases' specimens (NaN: none given).
@@ -75,6 +76,7 @@ TruthModel truth_model(const BlindTest& b, const material::Library& library) {
     std::string unit;
     t.diameter.push_back(base_value(t.d, ci, "specimen.outline.diameter", {}, unit));
     t.stop.push_back(study::read_run(one, one.runs[c], library).stop.displacement);
+    if (b.truth.bow_sd > 0) t.bow.push_back(base_value(t.d, ci, "specimen.outline.bow", {}, unit));
     t.bonds.emplace_back();
     for (const auto* keys : {kStiffnessKeys, kStrengthKeys})
       for (int k = 0; k < 2; ++k)
@@ -94,11 +96,13 @@ TruthModel truth_model(const BlindTest& b, const material::Library& library) {
 }
 
 /// One tested specimen of a dataset: its own diameter, bond stiffness and strength (a factor
-/// on the model's), bond-stiffness scatter seed and seating toe, and the seed of its noise.
+/// on the model's), bond-stiffness scatter seed and seating toe, the seed of its noise, and
+/// its own moisture and bow where the truth scatters them.
 struct Specimen {
   int c = 0;
   double diameter = 0.0, toe = 0.0, stiffness = 1.0, strength = 1.0;
   double moisture = kNaN;  ///< wet basis (NaN: the truth gives none)
+  double bow = kNaN;       ///< m (NaN: the model's)
   std::uint64_t scatter_seed = 0, noise_seed = 0;
 };
 
@@ -116,12 +120,15 @@ Specimen specimen_of(const BlindTest& b, const TruthModel& t, std::uint64_t seed
     const auto k = static_cast<std::size_t>(c);
     s.moisture = std::clamp(b.truth.moisture[k] + b.truth.moisture_sd[k] * normal(g), 0.0, 0.99);
   }
+  if (b.truth.bow_sd > 0)  // drawn last: a truth without it keeps every other draw
+    s.bow = specimen_bow(t.bow[static_cast<std::size_t>(c)], b.truth.bow_sd, normal(g));
   return s;
 }
 
 std::vector<std::string> specimen_overrides(const BlindTest& b, const TruthModel& t,
                                             const Specimen& s) {
   std::vector<std::string> o{fmt::format("specimen.outline.diameter={:.6f} mm", 1e3 * s.diameter)};
+  if (std::isfinite(s.bow)) o.push_back(fmt::format("specimen.outline.bow={:.6f} mm", 1e3 * s.bow));
   if (b.truth.stiffness_scatter > 0) {
     o.push_back(
         fmt::format("specimen.bonds.scatter.stiffness_range={}", b.truth.stiffness_scatter));
@@ -161,7 +168,8 @@ std::vector<std::string> truth_effect(const BlindTest& b, const TruthModel& t,
 }
 
 /// Whether the truth model of every load case builds with effect e at strength s, for the
-/// nominal specimen and for one 3 SDs thinner than it.
+/// nominal specimen and for one 3 SDs thinner than it (the bow's bounds do not depend on the
+/// diameter: read_blind_test checks the most bowed specimen).
 bool builds(const BlindTest& b, const TruthModel& t, const material::Library& library,
             const EffectInfo* e, double s) {
   for (const double scale : {1.0, 1.0 - 3.0 * b.truth.diameter_cv}) {
@@ -456,6 +464,10 @@ std::vector<EffectScale> effect_scales(const BlindTest& b, const TruthModel& t,
 }
 
 }  // namespace
+
+double specimen_bow(double e0, double sd, double xi) {
+  return std::min(std::abs(e0 + sd * xi), e0 + 3.0 * sd);
+}
 
 Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j) {
   int rank = 0;

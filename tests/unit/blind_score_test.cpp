@@ -174,6 +174,15 @@ TEST_CASE("the score of outcomes counted by hand", "[blind]") {
         std::vector<std::vector<int>>{{1, 1, 0, 0}, {0, 0, 1, 1}, {1, 0, 1, 0}, {0, 0, 0, 1}});
 }
 
+TEST_CASE("a truth specimen's bow scatters about the model's, mirrored and capped", "[blind]") {
+  const double e0 = 0.5e-3, sd = 0.2e-3;
+  CHECK(specimen_bow(e0, sd, 0.0) == e0);
+  STALK_CHECK_REL(specimen_bow(e0, sd, -2.0), 0.1e-3, 1e-12);
+  STALK_CHECK_REL(specimen_bow(e0, sd, -4.0), 0.3e-3, 1e-12);  // |0.5 − 0.8| mm: mirrored
+  STALK_CHECK_REL(specimen_bow(e0, sd, 2.0), 0.9e-3, 1e-12);
+  STALK_CHECK_REL(specimen_bow(e0, sd, 5.0), 1.1e-3, 1e-12);  // at most e₀ + 3 sd
+}
+
 TEST_CASE("a blind test of nulls alone scores no effect target as missed", "[blind]") {
   BlindTest b;
   BlindResult r;
