@@ -25,22 +25,21 @@ bool has_effect(const Diagnosis& d, const EffectInfo* e) {
   return std::find(d.effects.begin(), d.effects.end(), e) != d.effects.end();
 }
 
-/// The truth model with every specimen at the largest bow truth.bow_sd allows, e₀ + 3 sd,
-/// builds: else an input error on the key.
+/// The truth model with every specimen at the largest bow truth.bow_sd allows, e₀ + 3 sd (e₀
+/// the truth model's outline.bow), builds: else an input error on the key.
 void check_most_bowed(const BlindTest& b, const config::Reader& t,
                       const material::Library& library) {
-  Diagnosis d = b.model;
-  d.common.insert(d.common.end(), b.truth.set.begin(), b.truth.set.end());
+  const Diagnosis d = truth_diagnosis(b);
   std::vector<std::vector<std::string>> cases;  // one point: each load case at e₀ + 3 sd
   for (int c = 0; c < static_cast<int>(d.cases.size()); ++c) {
     std::string unit;
     double e0 = 0.0;
     try {
       e0 = base_value(d, c, "specimen.outline.bow", {}, unit);
-    } catch (const base::InputError&) {
-      t.fail("bow_sd",
-             "expected the diagnosis model to give specimen.outline.bow (in its "
-             "`set`): the bow its specimens scatter about");
+    } catch (const base::InputError& e) {
+      t.fail("bow_sd", fmt::format("expected the truth model to give specimen.outline.bow, the "
+                                   "bow its specimens scatter about; {}",
+                                   e.what()));
     }
     cases.push_back(
         {fmt::format("specimen.outline.bow={:.6f} mm", 1e3 * (e0 + 3 * b.truth.bow_sd))});
@@ -80,7 +79,6 @@ BlindTest read_blind_test(const config::Document& doc, const material::Library& 
   b.truth.toe = t.number("toe");
   b.truth.toe_force = t.number("toe_force");
   b.truth.bow_sd = t.number("bow_sd");
-  if (b.truth.bow_sd > 0) check_most_bowed(b, t, library);
   const std::vector<config::Reader> wet = t.list("moisture");
   if (!wet.empty()) {
     b.truth.moisture.assign(b.model.cases.size(), -1.0);
@@ -101,12 +99,8 @@ BlindTest read_blind_test(const config::Document& doc, const material::Library& 
                                        b.model.cases[c].data));
   }
 
-  {
-    Diagnosis truth = b.model;
-    truth.common.insert(truth.common.end(), b.truth.set.begin(), b.truth.set.end());
-    truth.replicate_key.clear(), truth.replicate_values.clear();
-    study::check_runs(point_study(truth, {{{}}}), library);
-  }
+  study::check_runs(point_study(truth_diagnosis(b), {{{}}}), library);
+  if (b.truth.bow_sd > 0) check_most_bowed(b, t, library);
 
   b.effects = read_effect_list(r, "effects");
   b.outside = read_effect_list(r, "outside");

@@ -119,6 +119,10 @@ SealedSet make_truth_datasets(const BlindTest& b, const material::Library& libra
 /// a rank-deficient J is allowed. Its norm is a truth's level (theory §24.2).
 Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j);
 
+/// The truth model's diagnosis: the diagnosis' base model with truth.set on every load case, no
+/// replicate parameter (the truth's specimens scatter instead).
+Diagnosis truth_diagnosis(const BlindTest& b);
+
 /// A truth specimen's bow about the model's e₀ (m) with scatter sd at the normal deviate ξ:
 /// |e₀ + sd ξ| (a bow toward −x is the same specimen mirrored), at most e₀ + 3 sd.
 double specimen_bow(double e0, double sd, double xi);

@@ -74,18 +74,18 @@ struct BlindSchemas {
             "Per load case, the moisture content its specimens were tested at, written into the "
             "datasets' metadata; every load case or none. The truth's bonds follow it only "
             "where the truth is the moisture effect (theory §7).");
-    truth.number("bow_sd", base::dim::length)
-        .at_least(0)
-        .fallback("0 mm")
-        .doc(
-            "Specimen-to-specimen scatter of the initial crookedness: each specimen's bow is "
-            "|e₀ + sd ξ|, at most e₀ + 3 sd, with e₀ the model's `specimen.outline.bow` "
-            "(which the model must then give); 0: every specimen has the model's bow.");
     truth.number("toe_force", none)
         .above(0)
         .at_most(1)
         .fallback("0.05")
         .doc("F_t of the seating toe, a fraction of the curve's peak force.");
+    truth.number("bow_sd", base::dim::length)
+        .at_least(0)
+        .fallback("0 mm")
+        .doc(
+            "Specimen-to-specimen scatter of the initial crookedness: each specimen's bow is "
+            "|e₀ + sd ξ|, at most e₀ + 3 sd, with e₀ the truth model's `specimen.outline.bow` "
+            "(which it must then give); 0: every specimen has the model's bow.");
 
     targets.number("min_level", none)
         .above(0)

@@ -234,8 +234,11 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
       fmt::join(b.truth.set, "`, `"), b.truth.diameter_cv, b.truth.stiffness_cv,
       b.truth.strength_cv, b.truth.stiffness_scatter, 1e3 * b.truth.toe, b.truth.toe_force,
       b.truth.noise,
-      b.truth.bow_sd > 0 ? fmt::format("; bow SD {:.3g} mm about the model's", 1e3 * b.truth.bow_sd)
-                         : "");
+      b.truth.bow_sd > 0
+          ? fmt::format("; each specimen's bow scattered with SD {:.3g} mm about the truth "
+                        "model's",
+                        1e3 * b.truth.bow_sd)
+          : "");
   md += fmt::format(
       "The diagnosis' base model was first calibrated to the null calibration dataset "
       "(truth/calibration, its own specimens): χ² {:.1f} → {:.1f} over {} rows "

@@ -65,9 +65,7 @@ struct TruthModel {
 
 TruthModel truth_model(const BlindTest& b, const material::Library& library) {
   TruthModel t;
-  t.d = b.model;
-  t.d.common.insert(t.d.common.end(), b.truth.set.begin(), b.truth.set.end());
-  t.d.replicate_key.clear(), t.d.replicate_values.clear();
+  t.d = truth_diagnosis(b);
   t.d.workers = b.workers;
   const study::Study one = point_study(t.d, {{{}}});
   study::check_runs(one, library);
@@ -464,6 +462,13 @@ std::vector<EffectScale> effect_scales(const BlindTest& b, const TruthModel& t,
 }
 
 }  // namespace
+
+Diagnosis truth_diagnosis(const BlindTest& b) {
+  Diagnosis d = b.model;
+  d.common.insert(d.common.end(), b.truth.set.begin(), b.truth.set.end());
+  d.replicate_key.clear(), d.replicate_values.clear();
+  return d;
+}
 
 double specimen_bow(double e0, double sd, double xi) {
   return std::min(std::abs(e0 + sd * xi), e0 + 3.0 * sd);
