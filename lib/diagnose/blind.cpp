@@ -35,14 +35,13 @@ void check_most_bowed(const BlindTest& b, const config::Reader& t,
     std::string unit;
     double e0 = 0.0;
     try {
-      e0 = base_value(d, c, "specimen.outline.bow", {}, unit);
+      e0 = base_value(d, c, kBowKey, {}, unit);
     } catch (const base::InputError& e) {
       t.fail("bow_sd", fmt::format("expected the truth model to give specimen.outline.bow, the "
                                    "bow its specimens scatter about; {}",
                                    e.what()));
     }
-    cases.push_back(
-        {fmt::format("specimen.outline.bow={:.6f} mm", 1e3 * (e0 + 3 * b.truth.bow_sd))});
+    cases.push_back({bow_override(e0 + 3 * b.truth.bow_sd)});
   }
   try {
     study::check_runs(point_study(d, {cases}), library);

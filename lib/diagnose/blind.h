@@ -123,6 +123,10 @@ Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j);
 /// replicate parameter (the truth's specimens scatter instead).
 Diagnosis truth_diagnosis(const BlindTest& b);
 
+/// The key of the specimen's bow, and its override for a bow e (m).
+inline constexpr const char* kBowKey = "specimen.outline.bow";
+std::string bow_override(double e);
+
 /// A truth specimen's bow about the model's e₀ (m) with scatter sd at the normal deviate ξ:
 /// |e₀ + sd ξ| (a bow toward −x is the same specimen mirrored), at most e₀ + 3 sd.
 double specimen_bow(double e0, double sd, double xi);

@@ -39,18 +39,17 @@ std::string closure_cell(double closure) {
   return std::isfinite(closure) ? fmt::format("{:.0f} %", 100 * closure) : "—";
 }
 
-/// "mean % (median %), n datasets", or "—" with none.
-std::string closure_text(const BlindScore& s) {
-  if (s.closure_n == 0) return "—";
-  return fmt::format("{:.0f} % ({:.0f} %), {} datasets", 100 * s.closure_ratio,
-                     100 * s.closure_ratio_median, s.closure_n);
+/// "a % (b %), n datasets", or "—" over none: the closure's mean (median), the strength
+/// error recalibrated (linear).
+std::string two_percents(double a, double b, int n) {
+  if (n == 0) return "—";
+  return fmt::format("{:.0f} % ({:.0f} %), {} datasets", 100 * a, 100 * b, n);
 }
-
-/// "recalibrated % (linear %), n datasets", or "—" with none.
+std::string closure_text(const BlindScore& s) {
+  return two_percents(s.closure_ratio, s.closure_ratio_median, s.closure_n);
+}
 std::string strength_text(const BlindScore& s) {
-  if (s.strength_n == 0) return "—";
-  return fmt::format("{:.0f} % ({:.0f} %), {} datasets", 100 * s.strength_error,
-                     100 * s.linear_strength_error, s.strength_n);
+  return two_percents(s.strength_error, s.linear_strength_error, s.strength_n);
 }
 
 }  // namespace

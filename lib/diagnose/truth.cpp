@@ -74,7 +74,7 @@ TruthModel truth_model(const BlindTest& b, const material::Library& library) {
     std::string unit;
     t.diameter.push_back(base_value(t.d, ci, "specimen.outline.diameter", {}, unit));
     t.stop.push_back(study::read_run(one, one.runs[c], library).stop.displacement);
-    if (b.truth.bow_sd > 0) t.bow.push_back(base_value(t.d, ci, "specimen.outline.bow", {}, unit));
+    if (b.truth.bow_sd > 0) t.bow.push_back(base_value(t.d, ci, kBowKey, {}, unit));
     t.bonds.emplace_back();
     for (const auto* keys : {kStiffnessKeys, kStrengthKeys})
       for (int k = 0; k < 2; ++k)
@@ -126,7 +126,7 @@ Specimen specimen_of(const BlindTest& b, const TruthModel& t, std::uint64_t seed
 std::vector<std::string> specimen_overrides(const BlindTest& b, const TruthModel& t,
                                             const Specimen& s) {
   std::vector<std::string> o{fmt::format("specimen.outline.diameter={:.6f} mm", 1e3 * s.diameter)};
-  if (std::isfinite(s.bow)) o.push_back(fmt::format("specimen.outline.bow={:.6f} mm", 1e3 * s.bow));
+  if (std::isfinite(s.bow)) o.push_back(bow_override(s.bow));
   if (b.truth.stiffness_scatter > 0) {
     o.push_back(
         fmt::format("specimen.bonds.scatter.stiffness_range={}", b.truth.stiffness_scatter));
@@ -468,6 +468,10 @@ Diagnosis truth_diagnosis(const BlindTest& b) {
   d.common.insert(d.common.end(), b.truth.set.begin(), b.truth.set.end());
   d.replicate_key.clear(), d.replicate_values.clear();
   return d;
+}
+
+std::string bow_override(double e) {
+  return fmt::format("{}={:.6f} mm", kBowKey, 1e3 * e);
 }
 
 double specimen_bow(double e0, double sd, double xi) {

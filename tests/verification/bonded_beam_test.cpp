@@ -18,12 +18,14 @@ struct Beam {
   double A = std::numbers::pi * kR * kR, I = std::numbers::pi * kR * kR * kR * kR / 4;
 };
 
-SystemBuilder chain(int n_bonds) {
+/// A chain along x, its axis bowed by bow · sin(πx/ℓ) in y (0: straight), bonds of shear
+/// stiffness st formed unstressed on it.
+SystemBuilder chain(int n_bonds, double bow = 0.0, double st = kSt) {
   SystemBuilder b;
   for (int k = 0; k <= n_bonds; ++k)
-    b.add({k * kL, 0, 0}, kR);
+    b.add({k * kL, bow * std::sin(std::numbers::pi * k / n_bonds), 0}, kR);
   for (int k = 0; k < n_bonds; ++k)
-    b.bond(static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k + 1), kR, kSn, kSt);
+    b.bond(static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k + 1), kR, kSn, st);
   return b;
 }
 
@@ -91,15 +93,10 @@ TEST_CASE("A bowed bonded chain pressed along its chord follows Southwell's line
           "[verification][beam]") {
   constexpr double kSoftSt = 1e8;
   const double span = kBonds * kL, bow = span / 500;
-  SystemBuilder b;
-  for (int k = 0; k <= kBonds; ++k)
-    b.add({k * kL, bow * std::sin(std::numbers::pi * k / kBonds), 0}, kR);
-  for (int k = 0; k < kBonds; ++k)
-    b.bond(static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k + 1), kR, kSn, kSoftSt);
   sim::Settings s;
   s.local_damping = 0.7;
   s.bonded_pairs_contact = false;  // the pressed spheres overlap: Hertz would stiffen the chain
-  auto sim = make_simulation(std::move(b), two_materials(), s);
+  auto sim = make_simulation(chain(kBonds, bow, kSoftSt), two_materials(), s);
   sim.add_grip("left pin", {0}, Vec3::Zero(), false);
   const int right = sim.add_grip("right pin", {kBonds}, Vec3::Zero(), false);
   sim::Grip& pin = sim.grips()[static_cast<std::size_t>(right)];
