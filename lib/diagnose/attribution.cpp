@@ -35,6 +35,13 @@ Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& a, int& rank, Eigen::Matri
   return svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
 }
 
+Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j) {
+  int rank = 0;
+  Eigen::MatrixXd q;
+  (void)pseudo_inverse(j, rank, &q);
+  return rank > 0 ? Eigen::VectorXd(d - q * (q.transpose() * d)) : d;
+}
+
 Attribution attribute(const Eigen::VectorXd& r, const Eigen::MatrixXd& base,
                       const Eigen::MatrixXd& sig, const std::vector<EffectRange>& ranges,
                       double alpha) {

@@ -73,6 +73,12 @@ Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& a, int& rank,
                                Eigen::MatrixXd* basis = nullptr, double floor = 0.0,
                                Eigen::VectorXd* singular = nullptr);
 
+/// What of a shift d (rows, each in its SE) recalibration cannot take up: d less its
+/// least-squares fit by the columns of J (the absorbed parameters' sensitivities, same units),
+/// on the column basis and rank rule of pseudo_inverse, so a rank-deficient J is allowed. Its
+/// norm is a blind-test truth's level (theory §24.2); per row, the resolution SD (§23.2).
+Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j);
+
 Attribution attribute(const Eigen::VectorXd& residual, const Eigen::MatrixXd& base,
                       const Eigen::MatrixXd& signatures, const std::vector<EffectRange>& ranges,
                       double alpha);

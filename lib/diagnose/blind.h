@@ -113,14 +113,8 @@ struct SealedSet {
 SealedSet make_truth_datasets(const BlindTest& b, const material::Library& library,
                               const std::filesystem::path& out, const DiagnosisControl& control);
 
-/// What of a shift d (rows, each in its replicate SD) recalibration cannot take up: d less its
-/// least-squares fit by the columns of J (the absorbed parameters' sensitivities, same units),
-/// on the column basis and rank rule of the diagnosis' own pseudo_inverse (attribution.h), so
-/// a rank-deficient J is allowed. Its norm is a truth's level (theory §24.2).
-Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j);
-
 /// The truth model's diagnosis: the diagnosis' base model with truth.set on every load case, no
-/// replicate parameter (the truth's specimens scatter instead).
+/// replicate parameter (the truth's specimens scatter instead) and no resolution runs.
 Diagnosis truth_diagnosis(const BlindTest& b);
 
 /// The key of the specimen's bow, and its override for a bow e (m).

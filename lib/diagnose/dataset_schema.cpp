@@ -108,6 +108,15 @@ struct DatasetSchemas {
         .doc(
             "Coefficient of variation assumed for values given without an SD (0: such values get "
             "no z and stay out of the attribution).");
+    diagnosis.number("resolution", none)
+        .at_least(0)
+        .at_most(2)
+        .fallback("0")
+        .doc(
+            "Particle-size factor k of the resolution run (0: none): the base model is run once "
+            "more with every particle's radius and contact radius × k, and each row's SE gains, "
+            "as a known SD, the part of that change the base parameters cannot take up (the "
+            "model's discretisation; theory §23.2).");
     diagnosis.integer("confirm_effects")
         .at_least(0)
         .at_most(3)

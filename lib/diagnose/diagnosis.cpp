@@ -155,6 +155,15 @@ ResolvedBase resolve_base(const Diagnosis& d, int c, const std::vector<std::stri
   return rb;
 }
 
+std::vector<std::string> resolution_overrides(const Diagnosis& d, int c,
+                                              const material::Library& library) {
+  const specimen::SpecimenSpec spec =
+      specimen::read_spec(case_documents(d, c, {}).specimen, library);
+  return {fmt::format("specimen.particle.radius={:.10g} m", spec.particle_radius * d.resolution),
+          fmt::format("specimen.particle.contact_radius={:.10g} m",
+                      spec.contact_radius * d.resolution)};
+}
+
 double base_value(const Diagnosis& d, int c, const std::string& key,
                   const std::vector<std::string>& extra, std::string& si_unit) {
   const CaseDocuments docs = case_documents(d, c, extra);
@@ -207,6 +216,11 @@ Diagnosis read_diagnosis_model(const config::Document& doc, const material::Libr
   d.alpha = r.number("significance");
   d.control = r.text("control") == "holm" ? Control::holm : Control::benjamini_hochberg;
   d.assumed_cv = r.number("assumed_cv");
+  d.resolution = r.number("resolution");
+  if (d.resolution != 0 && (d.resolution < 0.5 || d.resolution > 2 || d.resolution == 1))
+    r.fail("resolution", fmt::format("expected 0 (no resolution runs) or a particle-size factor "
+                                     "in [0.5, 2] other than 1, found {:g}",
+                                     d.resolution));
   d.confirm_effects = static_cast<int>(r.integer("confirm_effects"));
   d.iterations = static_cast<int>(r.integer("iterations"));
   d.feature_options.toe_compensation = r.boolean("toe_compensation");
@@ -258,6 +272,20 @@ Diagnosis read_diagnosis_model(const config::Document& doc, const material::Libr
       } catch (const base::InputError& e) {
         if (j < absorbs.size()) absorbs[j].fail("key", e.message());
         throw;
+      }
+    }
+
+  if (d.resolution != 0)
+    for (std::size_t c = 0; c < d.cases.size(); ++c) {
+      const int ci = static_cast<int>(c);
+      const study::Study one = point_study(d, {{resolution_overrides(d, ci, library)}});
+      try {
+        study::check_run(one, one.runs[c * std::max<std::size_t>(1, d.replicate_values.size())],
+                         library);
+      } catch (const base::InputError& e) {
+        r.fail("resolution", fmt::format("expected a model that builds with its particles × {:g} "
+                                         "in load case {}: {}",
+                                         d.resolution, d.cases[c].load_case, e.message()));
       }
     }
 

@@ -58,6 +58,10 @@ struct Diagnosis {
   double alpha = 0.05;
   Control control = Control::benjamini_hochberg;
   double assumed_cv = 0.0;
+  /// `resolution`: the particle-size factor k of the resolution run (0: none); each row's
+  /// resolution SD is the part of the base model's change with every particle's radius and
+  /// contact radius × k that the base parameters cannot take up (theory §23.2).
+  double resolution = 0.0;
   int confirm_effects = 1;
   int iterations = 2;                ///< Gauss–Newton steps after the linear one
   std::filesystem::path signatures;  ///< "" for <out>/signatures
@@ -91,6 +95,11 @@ struct ResolvedBase {
 };
 ResolvedBase resolve_base(const Diagnosis& d, int c, const std::vector<std::string>& extra,
                           const material::Library& library);
+
+/// The overrides of load case c's resolution run: the resolved particle radius and contact
+/// radius × d.resolution (nothing else: the bonds keep their radius).
+std::vector<std::string> resolution_overrides(const Diagnosis& d, int c,
+                                              const material::Library& library);
 
 /// The value of key `key` in load case c's files with the base overrides (and extra), in SI,
 /// with the unit text it was given in turned into an SI symbol; InputError when the files do

@@ -166,6 +166,8 @@ std::vector<GapRow> Evaluator::rows(const PointValues& v) const {
       const Stats st = stats(v[c][k]);
       r.simulated = st.mean, r.n_simulated = std::max(1, st.n);
       r.simulated_sd = st.n > 1 ? st.sd : 0.0;
+      if (c < resolution_sd_.size() && k < resolution_sd_[c].size())
+        r.resolution_sd = resolution_sd_[c][k];
       rows.push_back(r);
     }
   }
@@ -252,6 +254,41 @@ Eigen::VectorXd standardised_residual(const std::vector<GapRow>& rows,
     r(static_cast<Eigen::Index>(i)) = (row.measured - row.simulated) / row.se;
   }
   return r;
+}
+
+std::vector<std::vector<double>> resolution_sd(const Diagnosis& d, const std::vector<GapRow>& rows,
+                                               const std::vector<int>& which,
+                                               const Eigen::MatrixXd& jac, const PointValues& base,
+                                               const PointValues& scaled,
+                                               std::vector<std::string>& notes) {
+  const std::vector<std::size_t> q = quantity_indices(rows, static_cast<int>(base.size()));
+  std::vector<double> change(rows.size());  // y(k r) − y(r), 0 without a value
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const auto c = static_cast<std::size_t>(rows[r].load_case);
+    const double dy = stats(scaled[c][q[r]]).mean - stats(base[c][q[r]]).mean;
+    change[r] = std::isfinite(dy) ? dy : 0.0;
+    if (!std::isfinite(dy))
+      notes.push_back(fmt::format(
+          "the resolution run (particles × {:g}) gave no {} in {}: its resolution SD is 0",
+          d.resolution, rows[r].name, rows[r].case_name));
+  }
+  Eigen::VectorXd fitted(static_cast<Eigen::Index>(which.size()));
+  for (std::size_t i = 0; i < which.size(); ++i) {
+    const auto r = static_cast<std::size_t>(which[i]);
+    fitted(static_cast<Eigen::Index>(i)) = change[r] / rows[r].se;
+  }
+  const Eigen::VectorXd left = unabsorbed(fitted, jac);
+  for (std::size_t i = 0; i < which.size(); ++i) {
+    const auto r = static_cast<std::size_t>(which[i]);
+    change[r] = left(static_cast<Eigen::Index>(i)) * rows[r].se;
+  }
+  std::vector<std::vector<double>> sd(base.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    std::vector<double>& in_case = sd[static_cast<std::size_t>(rows[r].load_case)];
+    in_case.resize(std::max(in_case.size(), q[r] + 1), 0.0);
+    in_case[q[r]] = std::abs(change[r]);
+  }
+  return sd;
 }
 
 }  // namespace stalk::diagnose

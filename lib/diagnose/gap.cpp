@@ -22,11 +22,13 @@ double upper_tail(double z, double dof) {
   return boost::math::cdf(boost::math::complement(boost::math::students_t(dof), std::abs(z)));
 }
 
-/// Welch–Satterthwaite: the degrees of freedom of a + b, each variance with its own.
-double welch_dof(double a, double dof_a, double b, double dof_b) {
+/// Welch–Satterthwaite: the degrees of freedom of a + b + known, a and b each with its own,
+/// `known` a variance without uncertainty.
+double welch_dof(double a, double dof_a, double b, double dof_b, double known) {
   const double den =
       (std::isinf(dof_a) ? 0.0 : a * a / dof_a) + (std::isinf(dof_b) ? 0.0 : b * b / dof_b);
-  return den > 0 ? (a + b) * (a + b) / den : kInf;
+  const double sum = a + b + known;
+  return den > 0 ? sum * sum / den : kInf;
 }
 
 }  // namespace
@@ -46,9 +48,10 @@ void score_rows(std::vector<GapRow>& rows) {
     const double var_s = std::isfinite(r.simulated_sd) && r.n_simulated > 1
                              ? r.simulated_sd * r.simulated_sd / r.n_simulated
                              : 0.0;
-    r.se = std::sqrt(var_m + var_s);
+    const double var_d = r.resolution_sd * r.resolution_sd;
+    r.se = std::sqrt(var_m + var_s + var_d);
     r.dof = welch_dof(var_m, r.sd_assumed || r.n <= 1 ? kInf : r.n - 1.0, var_s,
-                      r.n_simulated > 1 ? r.n_simulated - 1.0 : kInf);
+                      r.n_simulated > 1 ? r.n_simulated - 1.0 : kInf, var_d);
     if (std::isfinite(r.se) && r.se > 0 && std::isfinite(r.simulated)) {
       r.z = (r.simulated - r.measured) / r.se;
       r.p = 2 * upper_tail(r.z, r.dof);

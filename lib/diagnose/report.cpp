@@ -46,6 +46,7 @@ nlohmann::json row_json(const GapRow& r) {
           {"simulated", num(r.simulated)},
           {"simulated_sd", num(r.simulated_sd)},
           {"n_simulated", r.n_simulated},
+          {"resolution_sd", num(r.resolution_sd)},
           {"se", num(r.se)},
           {"dof", num(r.dof)},
           {"relative_error", num(r.relative_error)},
@@ -87,9 +88,12 @@ std::string gap_table(const std::vector<GapRow>& rows, bool controlled, const st
     const std::string sd = std::isfinite(r.measured_sd)
                                ? " ± " + shown(r.measured_sd, r.unit) + (r.sd_assumed ? "*" : "")
                                : " (no SD)";
-    t += fmt::format("| {}{} | {} | {} | {}{}, {} | {} | {} | {} |", r.case_name,
-                     r.held_out ? " (held out)" : "", r.phase, r.name, shown(r.measured, r.unit),
-                     sd, r.n, shown(r.simulated, r.unit), pct(r.relative_error), fixed(r.z));
+    const std::string resolution =
+        r.resolution_sd > 0 ? " ± " + shown(r.resolution_sd, r.unit) + "†" : "";
+    t +=
+        fmt::format("| {}{} | {} | {} | {}{}, {} | {}{} | {} | {} |", r.case_name,
+                    r.held_out ? " (held out)" : "", r.phase, r.name, shown(r.measured, r.unit), sd,
+                    r.n, shown(r.simulated, r.unit), resolution, pct(r.relative_error), fixed(r.z));
     if (controlled)
       t += fmt::format(" {} | {} |", fixed(r.controlled, "{:.3g}"), r.flagged ? "**gap**" : "");
     t += "\n";
@@ -223,13 +227,19 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
   md += fmt::format(
       "The base model against the measurements: z = (simulated − measured)/SE, SE = √(s²/n + "
       "s_model²/n_model); {} over the {} rows with a z (flag: < {}). * an SD assumed as "
-      "{} of the mean.\n\n",
+      "{} of the mean.{}\n\n",
       d.control == Control::holm ? "Holm's family-wise control"
                                  : "Benjamini–Hochberg false-"
                                    "discovery control",
       std::count_if(res.base.rows.begin(), res.base.rows.end(),
                     [](const GapRow& r) { return std::isfinite(r.z); }),
-      d.alpha, d.assumed_cv);
+      d.alpha, d.assumed_cv,
+      d.resolution != 0
+          ? fmt::format(" † the resolution SD s_d = |y(k r) − y(r)|, the base model's change "
+                        "with its particles × {:g}, a known term of the SE (s²/n + "
+                        "s_model²/n_model + s_d²).",
+                        d.resolution)
+          : "");
   md += gap_table(res.base.rows, true, q) + "\n";
   for (const DiagnosisCase& c : d.cases) {
     const DatasetCase& data = *d.dataset.find(c.data);

@@ -40,14 +40,15 @@ RecalibrationStart start_at_base(const Diagnosis& d, const DiagnosisResult& res,
 ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
                           const DiagnosisResult& res, int e, const std::filesystem::path& folder,
                           const DiagnosisControl& control) {
-  const Evaluator ev(d, library);
+  Evaluator ev(d, library);
+  ev.set_resolution(res.resolution_sd);
   return recalibrate(ev, start_at_base(d, res, e), res.base, folder, control);
 }
 
 DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& library,
                               const std::filesystem::path& out, const DiagnosisControl& control) {
   DiagnosisResult res;
-  const Evaluator ev(d, library);
+  Evaluator ev(d, library);
   const int n_cases = ev.n_cases();
   const int n_absorb = static_cast<int>(d.absorb.size());
   const int n_effects = static_cast<int>(d.effects.size());
@@ -89,6 +90,15 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
     effect_point[static_cast<std::size_t>(e)] = static_cast<int>(points.size());
     points.push_back(per_case);
   }
+  // The resolution run: the base model with its particles × k.
+  int resolution_point = -1;
+  if (d.resolution != 0) {
+    std::vector<std::vector<std::string>> per_case;
+    for (int c = 0; c < n_cases; ++c)
+      per_case.push_back(resolution_overrides(d, c, library));
+    resolution_point = static_cast<int>(points.size());
+    points.push_back(per_case);
+  }
   const std::filesystem::path sig_folder = d.signatures.empty() ? out / "signatures" : d.signatures;
   const study::Study sig = point_study(d, points);
   const auto sig_records = ev.run(sig, sig_folder, control, "signatures");
@@ -99,9 +109,42 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
           "signature run {} ({}) diverged after {} bonds broke; its curve up to then is used: {}",
           rec.index, sig.runs[static_cast<std::size_t>(rec.index)].load_case,
           rec.summary.value("broken_bonds", 0), rec.error));
-  // The base model's gap.
+  // J, the absorbed parameters' sensitivities over the rows `which` of `rows` (§23.3); a run
+  // without a value gives 0, with a note when `notes` is given.
+  const auto absorbed_jacobian = [&](const std::vector<GapRow>& rows, const std::vector<int>& which,
+                                     std::vector<std::string>* notes) {
+    const std::vector<std::size_t> q = quantity_indices(rows, n_cases);
+    Eigen::MatrixXd jac(static_cast<Eigen::Index>(which.size()), n_absorb);
+    for (int j = 0; j < n_absorb; ++j) {
+      const AbsorbParameter& a = d.absorb[static_cast<std::size_t>(j)];
+      Eigen::VectorXd col = standardised_change(
+          rows, which, q, ev.values(sig, sig_records, sig_folder, 1 + j, 0.0), std::log1p(a.step));
+      for (Eigen::Index i = 0; i < col.size(); ++i)
+        if (!std::isfinite(col(i))) {
+          const GapRow& r = rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])];
+          if (notes != nullptr)
+            notes->push_back(fmt::format(
+                "the run of {} at +{:.0f} % gave no {} in {}: its sensitivity there is taken as 0",
+                a.label, 100 * a.step, r.name, r.case_name));
+          col(i) = 0.0;
+        }
+      jac.col(j) = col;
+    }
+    return jac;
+  };
+
+  // The base model's gap, each row's SE with its resolution SD.
+  const PointValues base_values = ev.values(sig, sig_records, sig_folder, 0, 0.0);
+  if (resolution_point >= 0) {
+    const std::vector<GapRow> plain = ev.rows(base_values);
+    const std::vector<int> which = fitted_rows(plain);
+    res.resolution_sd =
+        resolution_sd(d, plain, which, absorbed_jacobian(plain, which, nullptr), base_values,
+                      ev.values(sig, sig_records, sig_folder, resolution_point, 0.0), res.notes);
+    ev.set_resolution(res.resolution_sd);
+  }
   res.base.label = "base";
-  res.base.rows = ev.rows(ev.values(sig, sig_records, sig_folder, 0, 0.0));
+  res.base.rows = ev.rows(base_values);
   control_rows(res.base.rows, d.control, d.alpha);
   res.base.overrides.assign(static_cast<std::size_t>(n_cases), {});
   for (int c = 0; c < n_cases; ++c) {
@@ -121,24 +164,8 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   const std::vector<std::size_t> q = quantity_indices(res.base.rows, n_cases);
   const auto n_rows = static_cast<Eigen::Index>(which.size());
   const Eigen::VectorXd resid = standardised_residual(res.base.rows, which);
-  Eigen::MatrixXd jac(n_rows, n_absorb), sigm(n_rows, n_effects);
-  for (int j = 0; j < n_absorb; ++j) {
-    const AbsorbParameter& a = d.absorb[static_cast<std::size_t>(j)];
-    Eigen::VectorXd col = standardised_change(res.base.rows, which, q,
-                                              ev.values(sig, sig_records, sig_folder, 1 + j, 0.0),
-                                              std::log1p(a.step));
-    for (Eigen::Index i = 0; i < col.size(); ++i)
-      if (!std::isfinite(col(i))) {
-        res.notes.push_back(fmt::format(
-            "the run of {} at +{:.0f} % gave no {} in {}: its "
-            "sensitivity there is taken as 0",
-            a.label, 100 * a.step,
-            res.base.rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])].name,
-            res.base.rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])].case_name));
-        col(i) = 0.0;
-      }
-    jac.col(j) = col;
-  }
+  const Eigen::MatrixXd jac = absorbed_jacobian(res.base.rows, which, &res.notes);
+  Eigen::MatrixXd sigm(n_rows, n_effects);
   std::vector<EffectRange> ranges(static_cast<std::size_t>(n_effects));
   for (int e = 0; e < n_effects; ++e) {
     const EffectInfo& info = *d.effects[static_cast<std::size_t>(e)];

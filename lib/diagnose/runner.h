@@ -1,7 +1,8 @@
 // The diagnosis, run (docs/theory.md §23): every model run goes through the study runner.
 //
 //   signatures/  the base model, each absorbed parameter at p (1 + h), each effect at its
-//                reference strength, in every load case (and replicate): computed once per
+//                reference strength, the particles × k of `resolution`, in every load case
+//                (and replicate): computed once per
 //                base model, reused by any diagnosis that names the same folder (resume).
 //   recalibrate/ the model recalibrated, and with each top effect added, by trust-region
 //                Gauss–Newton (recalibrate.h): a first step from the signatures, `iterations`
@@ -53,6 +54,9 @@ struct DiagnosisResult {
   Attribution attribution;
   std::vector<ModelGap> confirmed;  ///< recalibrated, then with each top effect
   std::vector<bool> active;         ///< per absorbed parameter: any row feels it
+  /// Per load case and quantity, the resolution SD s_d of the base model (resolution_sd in
+  /// evaluate.h; empty without `resolution`).
+  std::vector<std::vector<double>> resolution_sd;
   /// The verdict on the models run (theory §23.5): undetermined, consistent, explained, partly
   /// explained or unexplained, with the effect named (index in Diagnosis::effects, or −1) and
   /// the line that says it.

@@ -467,6 +467,7 @@ Diagnosis truth_diagnosis(const BlindTest& b) {
   Diagnosis d = b.model;
   d.common.insert(d.common.end(), b.truth.set.begin(), b.truth.set.end());
   d.replicate_key.clear(), d.replicate_values.clear();
+  d.resolution = 0.0;
   return d;
 }
 
@@ -476,13 +477,6 @@ std::string bow_override(double e) {
 
 double specimen_bow(double e0, double sd, double xi) {
   return std::min(std::abs(e0 + sd * xi), e0 + 3.0 * sd);
-}
-
-Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j) {
-  int rank = 0;
-  Eigen::MatrixXd q;
-  (void)pseudo_inverse(j, rank, &q);
-  return rank > 0 ? Eigen::VectorXd(d - q * (q.transpose() * d)) : d;
 }
 
 namespace {

@@ -11,6 +11,7 @@
 #include "diagnose/attribution.h"
 #include "diagnose/dataset.h"
 #include "diagnose/effects.h"
+#include "diagnose/evaluate.h"
 #include "diagnose/features.h"
 #include "diagnose/gap.h"
 #include "support.h"
@@ -134,12 +135,67 @@ TEST_CASE("z, closure and the information criteria", "[diagnose]") {
   rows[0].n_simulated = 3;
   score_rows(rows);
   STALK_CHECK_REL(rows[0].dof, 4.88347205707491, 1e-12);
+  // A resolution SD is known: it adds to the SE and to Welch's numerator only,
+  // ν = (a + b + d)²/(a²/3 + b²/2) with d = 0.4² (the same a, b).
+  rows[0].resolution_sd = 0.4;
+  score_rows(rows);
+  const double a = 0.25 / 4, b = 0.09 / 3, d = 0.16;
+  STALK_CHECK_REL(rows[0].se, std::sqrt(a + b + d), 1e-12);
+  STALK_CHECK_REL(rows[0].z, 10 / std::sqrt(a + b + d), 1e-12);
+  STALK_CHECK_REL(rows[0].dof, (a + b + d) * (a + b + d) / (a * a / 3 + b * b / 2), 1e-12);
+  // With neither SD estimated from replicates the reference stays normal.
+  rows[0].sd_assumed = true, rows[0].n_simulated = 1;
+  score_rows(rows);
+  CHECK(std::isinf(rows[0].dof));
+  STALK_CHECK_REL(rows[0].se, std::sqrt(a + d), 1e-12);
+  rows[0].resolution_sd = 0.0;
   STALK_CHECK_REL(closure(30, 10, 10), 1.0, 1e-12);
   STALK_CHECK_REL(closure(30, 20, 10), 0.5, 1e-12);
   CHECK(std::isnan(closure(8, 4, 10)));  // within the floor: nothing to close
   STALK_CHECK_REL(aicc(10, 2, 10), 10 + 4 + 12.0 / 7, 1e-12);
   STALK_CHECK_REL(bic(10, 2, 10), 10 + 2 * std::log(10.0), 1e-12);
   STALK_CHECK_REL(chi_square_tail(3.841458820694124, 1), 0.05, 1e-9);
+}
+
+TEST_CASE("the resolution SD is the change recalibration cannot take up", "[diagnose]") {
+  // Three fitted rows of case 0 (SE 0.5, 2, 4) and two held-out rows of case 1. The particles
+  // × k change the fitted rows by (1, 0, 4), (2, 0, 1) in SEs; J's one column (1, 1, 0) takes
+  // up (1, 1, 0) of it, leaving (1, −1, 1): s_d = (0.5, 2, 4). A held-out row keeps its whole
+  // change; a row without a value in the scaled run gets 0 and a note.
+  std::vector<GapRow> rows(5);
+  const double se[] = {0.5, 2.0, 4.0, 1.0, 1.0};
+  const double base[] = {10, 20, 30, 40, 50}, scaled[] = {11, 20, 34, 37, std::nan("")};
+  diagnose::PointValues v0(2), v1(2);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    rows[r].load_case = r < 3 ? 0 : 1, rows[r].held_out = r >= 3;
+    rows[r].name = "q" + std::to_string(r), rows[r].case_name = r < 3 ? "c0" : "c1";
+    rows[r].se = se[r], rows[r].simulated = base[r];
+    v0[rows[r].load_case].push_back({base[r]});
+    v1[rows[r].load_case].push_back({scaled[r]});
+  }
+  diagnose::Diagnosis d;
+  d.resolution = 1.1;
+  Eigen::MatrixXd jac(3, 1);
+  jac << 1, 1, 0;
+  std::vector<std::string> notes;
+  const auto sd = diagnose::resolution_sd(d, rows, {0, 1, 2}, jac, v0, v1, notes);
+  REQUIRE(sd.size() == 2);
+  REQUIRE(sd[0].size() == 3);
+  REQUIRE(sd[1].size() == 2);
+  STALK_CHECK_REL(sd[0][0], 0.5, 1e-12);
+  STALK_CHECK_REL(sd[0][1], 2.0, 1e-12);
+  STALK_CHECK_REL(sd[0][2], 4.0, 1e-12);
+  STALK_CHECK_REL(sd[1][0], 3.0, 1e-12);
+  CHECK(sd[1][1] == 0.0);
+  REQUIRE(notes.size() == 1);
+  CHECK(notes[0].find("gave no q4 in c1") != std::string::npos);
+  // Without a column to absorb it, the fitted rows keep their whole change.
+  notes.clear();
+  const auto whole =
+      diagnose::resolution_sd(d, rows, {0, 1, 2}, Eigen::MatrixXd(3, 0), v0, v1, notes);
+  STALK_CHECK_REL(whole[0][0], 1.0, 1e-12);
+  CHECK(whole[0][1] == 0.0);
+  STALK_CHECK_REL(whole[0][2], 4.0, 1e-12);
 }
 
 TEST_CASE("the normal score of a t statistic", "[diagnose]") {
