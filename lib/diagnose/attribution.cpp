@@ -35,10 +35,10 @@ Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& a, int& rank, Eigen::Matri
   return svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
 }
 
-Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j) {
+Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j, double floor) {
   int rank = 0;
   Eigen::MatrixXd q;
-  (void)pseudo_inverse(j, rank, &q);
+  (void)pseudo_inverse(j, rank, &q, floor);
   return rank > 0 ? Eigen::VectorXd(d - q * (q.transpose() * d)) : d;
 }
 

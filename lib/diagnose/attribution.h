@@ -75,9 +75,10 @@ Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& a, int& rank,
 
 /// What of a shift d (rows, each in its SE) recalibration cannot take up: d less its
 /// least-squares fit by the columns of J (the absorbed parameters' sensitivities, same units),
-/// on the column basis and rank rule of pseudo_inverse, so a rank-deficient J is allowed. Its
-/// norm is a blind-test truth's level (theory §24.2); per row, the resolution SD (§23.2).
-Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j);
+/// on the column basis of pseudo_inverse with the singular-value `floor` (0: every direction
+/// above 10⁻⁹ of the largest), so a rank-deficient J is allowed. With floor 0, its norm is a
+/// blind-test truth's level (theory §24.2); with 1/ln 3, per row, the resolution SD (§23.2).
+Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j, double floor = 0.0);
 
 Attribution attribute(const Eigen::VectorXd& residual, const Eigen::MatrixXd& base,
                       const Eigen::MatrixXd& signatures, const std::vector<EffectRange>& ranges,

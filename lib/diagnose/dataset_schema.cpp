@@ -113,10 +113,10 @@ struct DatasetSchemas {
         .at_most(2)
         .fallback("0")
         .doc(
-            "Particle-size factor k of the resolution run (0: none): the base model is run once "
-            "more with every particle's radius and contact radius × k, and each row's SE gains, "
-            "as a known SD, the part of that change the base parameters cannot take up (the "
-            "model's discretisation; theory §23.2).");
+            "Particle-size factor k of the resolution run, in [0.5, 0.95] or [1.05, 2] (0: none): "
+            "the base model is run once more with every particle's radius and contact radius × k "
+            "(and so its wall, 2 r per ring), and each row's SE gains, as a known SD, the part of "
+            "that change the base parameters cannot take up (theory §23.2).");
     diagnosis.integer("confirm_effects")
         .at_least(0)
         .at_most(3)

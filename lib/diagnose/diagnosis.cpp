@@ -217,9 +217,10 @@ Diagnosis read_diagnosis_model(const config::Document& doc, const material::Libr
   d.control = r.text("control") == "holm" ? Control::holm : Control::benjamini_hochberg;
   d.assumed_cv = r.number("assumed_cv");
   d.resolution = r.number("resolution");
-  if (d.resolution != 0 && (d.resolution < 0.5 || d.resolution > 2 || d.resolution == 1))
-    r.fail("resolution", fmt::format("expected 0 (no resolution runs) or a particle-size factor "
-                                     "in [0.5, 2] other than 1, found {:g}",
+  if (d.resolution != 0 &&
+      (d.resolution < 0.5 || d.resolution > 2 || std::abs(d.resolution - 1) < 0.05))
+    r.fail("resolution", fmt::format("expected 0 (no resolution run) or a particle-size factor "
+                                     "in [0.5, 0.95] or [1.05, 2], found {:g}",
                                      d.resolution));
   d.confirm_effects = static_cast<int>(r.integer("confirm_effects"));
   d.iterations = static_cast<int>(r.integer("iterations"));

@@ -1,5 +1,6 @@
 #include "diagnose/evaluate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -262,31 +263,37 @@ std::vector<std::vector<double>> resolution_sd(const Diagnosis& d, const std::ve
                                                const PointValues& scaled,
                                                std::vector<std::string>& notes) {
   const std::vector<std::size_t> q = quantity_indices(rows, static_cast<int>(base.size()));
-  std::vector<double> change(rows.size());  // y(k r) − y(r), 0 without a value
+  std::vector<double> change(rows.size());  // y(k r) − y(r), NaN without a value
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const auto c = static_cast<std::size_t>(rows[r].load_case);
-    const double dy = stats(scaled[c][q[r]]).mean - stats(base[c][q[r]]).mean;
-    change[r] = std::isfinite(dy) ? dy : 0.0;
-    if (!std::isfinite(dy))
+    change[r] = stats(scaled[c][q[r]]).mean - stats(base[c][q[r]]).mean;
+    if (!std::isfinite(change[r]) && std::isfinite(rows[r].se))
       notes.push_back(fmt::format(
-          "the resolution run (particles × {:g}) gave no {} in {}: its resolution SD is 0",
-          d.resolution, rows[r].name, rows[r].case_name));
+          "{} in {} has no value in the base run or in the resolution run (particles × {:g}): "
+          "its resolution SD is 0",
+          rows[r].name, rows[r].case_name, d.resolution));
   }
-  Eigen::VectorXd fitted(static_cast<Eigen::Index>(which.size()));
-  for (std::size_t i = 0; i < which.size(); ++i) {
-    const auto r = static_cast<std::size_t>(which[i]);
-    fitted(static_cast<Eigen::Index>(i)) = change[r] / rows[r].se;
+  // The fitted rows with a change, and J's rows there: a row without one takes no part.
+  std::vector<std::size_t> kept;
+  for (const int w : which)
+    if (std::isfinite(change[static_cast<std::size_t>(w)]))
+      kept.push_back(static_cast<std::size_t>(w));
+  Eigen::VectorXd fitted(static_cast<Eigen::Index>(kept.size()));
+  Eigen::MatrixXd sub(static_cast<Eigen::Index>(kept.size()), jac.cols());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const auto at = static_cast<Eigen::Index>(
+        std::find(which.begin(), which.end(), static_cast<int>(kept[i])) - which.begin());
+    fitted(static_cast<Eigen::Index>(i)) = change[kept[i]] / rows[kept[i]].se;
+    sub.row(static_cast<Eigen::Index>(i)) = jac.row(at);
   }
-  const Eigen::VectorXd left = unabsorbed(fitted, jac);
-  for (std::size_t i = 0; i < which.size(); ++i) {
-    const auto r = static_cast<std::size_t>(which[i]);
-    change[r] = left(static_cast<Eigen::Index>(i)) * rows[r].se;
-  }
+  const Eigen::VectorXd left = unabsorbed(fitted, sub, 1.0 / kParameterHalfRange);
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    change[kept[i]] = left(static_cast<Eigen::Index>(i)) * rows[kept[i]].se;
   std::vector<std::vector<double>> sd(base.size());
   for (std::size_t r = 0; r < rows.size(); ++r) {
     std::vector<double>& in_case = sd[static_cast<std::size_t>(rows[r].load_case)];
     in_case.resize(std::max(in_case.size(), q[r] + 1), 0.0);
-    in_case[q[r]] = std::abs(change[r]);
+    in_case[q[r]] = std::isfinite(change[r]) ? std::abs(change[r]) : 0.0;
   }
   return sd;
 }

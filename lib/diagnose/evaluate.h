@@ -101,11 +101,12 @@ Eigen::VectorXd standardised_residual(const std::vector<GapRow>& rows,
 std::vector<std::size_t> quantity_indices(const std::vector<GapRow>& rows, int n_cases);
 
 /// The resolution SD of every row (theory §23.2), per load case and quantity: of the change
-/// from `base` to `scaled` (the model with its particles × k), standardised by the rows' SEs
-/// without it, what the columns of `jac` (the absorbed parameters' sensitivities over the
-/// fitted rows `which`, same units) cannot take up, back in the row's units; the whole change
-/// |y(k r) − y(r)| in a row outside `which` (held out, or without an SD). 0, with a note, where
-/// either point gives no value.
+/// from `base` to `scaled` (the model with its particles × k) over the fitted rows `which`,
+/// standardised by their SEs without it, what the columns of `jac` (the absorbed parameters'
+/// sensitivities over `which`, same units) cannot take up within the rank rule of the
+/// attribution (σ ≥ 1/ln 3), back in the row's units; the whole change |y(k r) − y(r)| in a row
+/// outside `which` (held out, or without an SD). A row without a value in either point takes no
+/// part in the projection and gets 0 (with a note when it has an SD).
 std::vector<std::vector<double>> resolution_sd(const Diagnosis& d, const std::vector<GapRow>& rows,
                                                const std::vector<int>& which,
                                                const Eigen::MatrixXd& jac, const PointValues& base,

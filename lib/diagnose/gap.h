@@ -7,7 +7,7 @@
 //                                            replicates (0 for a deterministic model); s_d
 //                                            the model's resolution SD (known; 0: none)
 //   z   = (y − ȳ)/SE,   p = 2 P(t_ν > |z|)   (Student's t: s is estimated from n replicates)
-//   ν   = (a + b)²/(a²/(n − 1) + b²/(n_y − 1)), a = s²/n, b = s_y²/n_y (Welch–Satterthwaite;
+//   ν   = (a + b + s_d²)²/(a²/(n − 1) + b²/(n_y − 1)), a = s²/n, b = s_y²/n_y (Welch–Satterthwaite;
 //         Welch 1947, Biometrika 34: 28–35); a term whose SD is known (assumed, one
 //         replicate, or s_d) adds no uncertainty of its own, and ν = ∞ when neither has one: p
 //         normal
@@ -39,7 +39,7 @@ struct GapRow {
   bool sd_assumed = false;  ///< the SD is assumed_cv · |mean|
   double simulated = 0.0, simulated_sd = 0.0;
   int n_simulated = 1;
-  double resolution_sd = 0.0;  ///< s_d: how far the model's particle size moves it (theory §23.2)
+  double resolution_sd = 0.0;  ///< s_d: the particle size's unabsorbed change (theory §23.2)
   double se = 0.0;             ///< the SE above (NaN without an SD)
   double dof = std::numeric_limits<double>::infinity();  ///< ν above (∞: the SE is known)
   double relative_error = 0.0, z = 0.0, p = 0.0, controlled = 0.0;

@@ -188,6 +188,7 @@ nlohmann::json to_json(const Diagnosis& d, const DiagnosisResult& res) {
            res.named >= 0 ? nlohmann::json(d.effects[static_cast<std::size_t>(res.named)]->name)
                           : nlohmann::json()},
           {"where", model_json(res.base)},
+          {"resolution", d.resolution},
           {"breaks", res.breaks},
           {"which",
            {{"n", a.n},
@@ -226,8 +227,9 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
   md += "## 1. Where the model disagrees\n\n";
   md += fmt::format(
       "The base model against the measurements: z = (simulated − measured)/SE, SE = √(s²/n + "
-      "s_model²/n_model); {} over the {} rows with a z (flag: < {}). * an SD assumed as "
+      "s_model²/n_model{}); {} over the {} rows with a z (flag: < {}). * an SD assumed as "
       "{} of the mean.{}\n\n",
+      d.resolution != 0 ? " + s_d²" : "",
       d.control == Control::holm ? "Holm's family-wise control"
                                  : "Benjamini–Hochberg false-"
                                    "discovery control",
@@ -235,9 +237,9 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
                     [](const GapRow& r) { return std::isfinite(r.z); }),
       d.alpha, d.assumed_cv,
       d.resolution != 0
-          ? fmt::format(" † the resolution SD s_d = |y(k r) − y(r)|, the base model's change "
-                        "with its particles × {:g}, a known term of the SE (s²/n + "
-                        "s_model²/n_model + s_d²).",
+          ? fmt::format(" † the resolution SD s_d: of the base model's change with its "
+                        "particles × {:g}, the part recalibration cannot take up (the whole "
+                        "change in a held-out row), a known term of the SE.",
                         d.resolution)
           : "");
   md += gap_table(res.base.rows, true, q) + "\n";

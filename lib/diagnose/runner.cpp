@@ -136,6 +136,14 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   // The base model's gap, each row's SE with its resolution SD.
   const PointValues base_values = ev.values(sig, sig_records, sig_folder, 0, 0.0);
   if (resolution_point >= 0) {
+    for (int c = 0; c < n_cases; ++c) {
+      const auto& rec =
+          sig_records[static_cast<std::size_t>(resolution_point * n_cases + c) * ev.n_replicates()];
+      if (!is_usable(rec))
+        throw std::runtime_error(fmt::format(
+            "the resolution run (particles × {:g}) in load case {} {}: {}", d.resolution,
+            d.cases[static_cast<std::size_t>(c)].load_case, rec.status, rec.error));
+    }
     const std::vector<GapRow> plain = ev.rows(base_values);
     const std::vector<int> which = fitted_rows(plain);
     res.resolution_sd =

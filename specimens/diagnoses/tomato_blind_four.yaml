@@ -33,8 +33,9 @@ features: [initial_stiffness, peak_force, peak_displacement, work_to_peak]
 effects: [bast_core_stiffness, bast_core_strength, weak_interface, node_at_load, bond_damping,
           strength_scatter, ellipticity, anisotropy, moisture, fixture_compliance]
 # The wall is two particles thick and bends on particle-sized lever arms, so a tenth of particle
-# size moves the bending and radial rows by more than the bond parameters take up: each row's SE
-# gains that unabsorbed change, the base model run with its particles × 1.1 (theory §23.2).
+# size (and of the wall it sets, 2 r per ring) moves the bending and radial rows by more than the
+# bond parameters take up: each row's SE gains that unabsorbed change of the base model run
+# with its particles × 1.1 (theory §23.2). The blind truths' particles are 1.1 mm: the best case.
 resolution: 1.1
 confirm_effects: 1
 iterations: 1

@@ -144,5 +144,56 @@ TEST_CASE("a diagnosis names the fixture compliance its data were made with", "[
   std::filesystem::remove_all(out);
 }
 
+TEST_CASE("a diagnosis with a resolution run widens each row's SE by its unabsorbed change",
+          "[diagnose][slow]") {
+  // Tension alone, the base model run again with its particles × 1.1: the run is the
+  // signature study's last point, every row's SE is √(s²/n + s_d²), and the fitted rows' s_d
+  // is the change less what Sn and R_B take up (so not all of it, and not nothing).
+  const auto out = fresh_folder("diagnose_resolution");
+  make_case(out, out / "data", "tension", "3 mm");
+  {
+    std::ofstream diag(out / "diag.yaml");
+    diag << "name: resolution\ndataset: data\nset:\n"
+            "  - 'specimen.particle.radius=1.0 mm'\n"
+            "  - 'specimen.particle.contact_radius=1.2 mm'\n"
+            "load_cases:\n"
+            "  - {data: tension, case: tension, set: ['stop.displacement=3 mm']}\n"
+            "features: [initial_stiffness, peak_force, work_to_peak]\n"
+            "absorb:\n"
+            "  - {key: specimen.bonds.normal_stiffness}\n"
+            "  - {key: specimen.bonds.radius}\n"
+            "effects: [fixture_compliance]\n"
+            "resolution: 1.1\n"
+            "confirm_effects: 0\niterations: 0\n";
+  }
+  const std::string cmd =
+      fmt::format("{} diagnose {} --out {} --quiet > {} 2>&1", STALK_BINARY,
+                  (out / "diag.yaml").string(), (out / "run").string(), (out / "log.txt").string());
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const nlohmann::json j = read_json(out / "run" / "diagnosis.json");
+  CHECK(j["resolution"].get<double>() == 1.1);
+  // Points: base, Sn, R_B (the compliance is a transform), then the resolution run.
+  const nlohmann::json run = read_json(out / "run" / "signatures" / "runs" / "0003" / "run.json");
+  const auto& o = run["overrides"];
+  CHECK(o[o.size() - 2] == "specimen.particle.radius=0.0011 m");
+  CHECK(o[o.size() - 1] == "specimen.particle.contact_radius=0.00132 m");
+  const auto& rows = j["where"]["rows"];
+  REQUIRE(rows.size() == 3);
+  double largest = 0;
+  for (const auto& r : rows) {
+    const double sd = r["measured_sd"].get<double>(), n = r["n"].get<double>();
+    const double s_d = r["resolution_sd"].get<double>();
+    INFO(r["quantity"] << ": SD " << sd << ", s_d " << s_d);
+    CHECK(r["se"].get<double>() == Approx(std::sqrt(sd * sd / n + s_d * s_d)).epsilon(1e-12));
+    largest = std::max(largest, s_d / r["se"].get<double>());
+  }
+  // Three rows, two absorbed directions: one direction of the change is left, in SEs.
+  CHECK(largest > 0.01);
+  // The rows of the recalibrated model carry the same SDs.
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    CHECK(j["how_far"][0]["rows"][i]["resolution_sd"] == rows[i]["resolution_sd"]);
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace
 }  // namespace stalk::test

@@ -9,6 +9,7 @@
 
 #include "base/sha256.h"
 #include "base/splitmix.h"
+#include "diagnose/attribution.h"
 #include "diagnose/blind.h"
 #include "diagnose/blind_score.h"
 #include "diagnose/features.h"

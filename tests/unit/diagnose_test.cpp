@@ -188,7 +188,7 @@ TEST_CASE("the resolution SD is the change recalibration cannot take up", "[diag
   STALK_CHECK_REL(sd[1][0], 3.0, 1e-12);
   CHECK(sd[1][1] == 0.0);
   REQUIRE(notes.size() == 1);
-  CHECK(notes[0].find("gave no q4 in c1") != std::string::npos);
+  CHECK(notes[0].find("q4 in c1 has no value") != std::string::npos);
   // Without a column to absorb it, the fitted rows keep their whole change.
   notes.clear();
   const auto whole =
@@ -196,6 +196,23 @@ TEST_CASE("the resolution SD is the change recalibration cannot take up", "[diag
   STALK_CHECK_REL(whole[0][0], 1.0, 1e-12);
   CHECK(whole[0][1] == 0.0);
   STALK_CHECK_REL(whole[0][2], 4.0, 1e-12);
+  // A column below the attribution's floor (σ ln 3 < 1: bounded recalibration cannot follow
+  // it) takes nothing up.
+  Eigen::MatrixXd weak(3, 1);
+  weak << 0.5, 0, 0;
+  const auto floor = diagnose::resolution_sd(d, rows, {0, 1, 2}, weak, v0, v1, notes);
+  STALK_CHECK_REL(floor[0][0], 1.0, 1e-12);
+  STALK_CHECK_REL(floor[0][2], 4.0, 1e-12);
+  // A fitted row without a value takes no part: the other two are projected alone, on J's
+  // rows there, (2, 1) off (1, 0) leaving (0, 1); the row itself gets 0 and a note.
+  notes.clear();
+  v1[0][1] = {std::nan("")};
+  const auto missing = diagnose::resolution_sd(d, rows, {0, 1, 2}, jac, v0, v1, notes);
+  CHECK(missing[0][0] == Approx(0.0).margin(1e-12));
+  CHECK(missing[0][1] == 0.0);
+  STALK_CHECK_REL(missing[0][2], 4.0, 1e-12);
+  REQUIRE(notes.size() == 2);
+  CHECK(notes[0].find("q1 in c0 has no value") != std::string::npos);
 }
 
 TEST_CASE("the normal score of a t statistic", "[diagnose]") {
