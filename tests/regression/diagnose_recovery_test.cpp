@@ -53,30 +53,45 @@ void make_case(const std::filesystem::path& work, const std::filesystem::path& d
   }
 }
 
-TEST_CASE("a diagnosis names the fixture compliance its data were made with", "[diagnose][slow]") {
-  const auto out = fresh_folder("diagnose_recovery");
-  make_case(out, out / "data", "tension", "3 mm");
-  make_case(out, out / "data", "compress", "3 mm");
+/// The tension case of both diagnoses, and their features and absorbed parameters.
+constexpr const char* kTension =
+    "  - {data: tension, case: tension, set: ['stop.displacement=3 mm']}\n";
+constexpr const char* kFeaturesAbsorb =
+    "features: [initial_stiffness, peak_force, work_to_peak]\n"
+    "absorb:\n"
+    "  - {key: specimen.bonds.normal_stiffness}\n"
+    "  - {key: specimen.bonds.radius}\n";
+
+/// Writes diag.yaml in `out` (the coarse model's `set` first, then `rest`), runs `stalk
+/// diagnose` on it into out/run, and returns its diagnosis.json.
+nlohmann::json diagnose_coarse(const std::filesystem::path& out, const std::string& name,
+                               const std::string& rest) {
   {
     std::ofstream diag(out / "diag.yaml");
-    diag << "name: recovery\ndataset: data\nset:\n"
+    diag << "name: " << name
+         << "\ndataset: data\nset:\n"
             "  - 'specimen.particle.radius=1.0 mm'\n"
             "  - 'specimen.particle.contact_radius=1.2 mm'\n"
-            "load_cases:\n"
-            "  - {data: tension, case: tension, set: ['stop.displacement=3 mm']}\n"
-            "  - {data: compress, case: compress, set: ['stop.displacement=3 mm']}\n"
-            "features: [initial_stiffness, peak_force, work_to_peak]\n"
-            "absorb:\n"
-            "  - {key: specimen.bonds.normal_stiffness}\n"
-            "  - {key: specimen.bonds.radius}\n"
-            "effects: [fixture_compliance, weak_interface, bast_core_stiffness]\n"
-            "iterations: 1\n";
+         << rest;
   }
   const std::string cmd =
       fmt::format("{} diagnose {} --out {} --quiet > {} 2>&1", STALK_BINARY,
                   (out / "diag.yaml").string(), (out / "run").string(), (out / "log.txt").string());
   REQUIRE(std::system(cmd.c_str()) == 0);
-  const nlohmann::json j = read_json(out / "run" / "diagnosis.json");
+  return read_json(out / "run" / "diagnosis.json");
+}
+
+TEST_CASE("a diagnosis names the fixture compliance its data were made with", "[diagnose][slow]") {
+  const auto out = fresh_folder("diagnose_recovery");
+  make_case(out, out / "data", "tension", "3 mm");
+  make_case(out, out / "data", "compress", "3 mm");
+  const nlohmann::json j = diagnose_coarse(
+      out, "recovery",
+      std::string("load_cases:\n") + kTension +
+          "  - {data: compress, case: compress, set: ['stop.displacement=3 mm']}\n" +
+          kFeaturesAbsorb +
+          "effects: [fixture_compliance, weak_interface, bast_core_stiffness]\n"
+          "iterations: 1\n");
   INFO(j["verdict"] << " " << j["named_effect"]);
 
   // Where: compression, where the compliance acts, is flagged; the rows are all there.
@@ -151,26 +166,11 @@ TEST_CASE("a diagnosis with a resolution run widens each row's SE by its unabsor
   // is the change less what Sn and R_B take up (so not all of it, and not nothing).
   const auto out = fresh_folder("diagnose_resolution");
   make_case(out, out / "data", "tension", "3 mm");
-  {
-    std::ofstream diag(out / "diag.yaml");
-    diag << "name: resolution\ndataset: data\nset:\n"
-            "  - 'specimen.particle.radius=1.0 mm'\n"
-            "  - 'specimen.particle.contact_radius=1.2 mm'\n"
-            "load_cases:\n"
-            "  - {data: tension, case: tension, set: ['stop.displacement=3 mm']}\n"
-            "features: [initial_stiffness, peak_force, work_to_peak]\n"
-            "absorb:\n"
-            "  - {key: specimen.bonds.normal_stiffness}\n"
-            "  - {key: specimen.bonds.radius}\n"
-            "effects: [fixture_compliance]\n"
-            "resolution: 1.1\n"
-            "confirm_effects: 0\niterations: 0\n";
-  }
-  const std::string cmd =
-      fmt::format("{} diagnose {} --out {} --quiet > {} 2>&1", STALK_BINARY,
-                  (out / "diag.yaml").string(), (out / "run").string(), (out / "log.txt").string());
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  const nlohmann::json j = read_json(out / "run" / "diagnosis.json");
+  const nlohmann::json j =
+      diagnose_coarse(out, "resolution",
+                      std::string("load_cases:\n") + kTension + kFeaturesAbsorb +
+                          "effects: [fixture_compliance]\nresolution: 1.1\n"
+                          "confirm_effects: 0\niterations: 0\n");
   CHECK(j["resolution"].get<double>() == 1.1);
   // Points: base, Sn, R_B (the compliance is a transform), then the resolution run.
   const nlohmann::json run = read_json(out / "run" / "signatures" / "runs" / "0003" / "run.json");
