@@ -134,6 +134,10 @@ void recorded_curve(const std::vector<double>& displacement, const std::vector<d
                     std::uint64_t noise_seed, std::vector<double>& out_displacement,
                     std::vector<double>& out_force);
 
+/// A recorded curve as the lab's CSV: displacement (mm) and force (N) to 10⁻⁶, a row that does
+/// not advance past the last one written at that resolution left out (the recorder's).
+std::string curve_csv(const std::vector<double>& displacement, const std::vector<double>& force);
+
 /// labels.json of `out`, checked against `hash`: std::runtime_error when it has changed.
 std::vector<TruthLabel> open_labels(const std::filesystem::path& out, const std::string& hash);
 

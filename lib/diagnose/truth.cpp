@@ -257,10 +257,7 @@ void write_dataset(const BlindTest& b, const TruthModel& t, const std::filesyste
         throw std::runtime_error("the truth run in " + dir.string() + " left no curve");
       recorded_curve(disp, force, compliance, sp.toe, b.truth.toe_force, t.stop[c], b.truth.noise,
                      sp.noise_seed, rd, rf);
-      std::string csv = "displacement,force\n";
-      for (std::size_t r = 0; r < rd.size(); ++r)
-        csv += fmt::format("{:.6f},{:.6f}\n", 1e3 * rd[r], rf[r]);
-      write_text(folder / dc.data / fmt::format("S{}.csv", i + 1), csv);
+      write_text(folder / dc.data / fmt::format("S{}.csv", i + 1), curve_csv(rd, rf));
       const std::string wet =
           std::isfinite(sp.moisture) ? fmt::format(", moisture: {:.4f}", sp.moisture) : "";
       meta += fmt::format("  - {{id: S{0}, curve: S{0}.csv, diameter: {1:.3f} mm{2}}}\n", i + 1,
@@ -542,6 +539,19 @@ void recorded_curve(const std::vector<double>& disp, const std::vector<double>& 
   if (noise > 0)
     for (double& f : out_f)
       f += noise * peak * normal(g);
+}
+
+std::string curve_csv(const std::vector<double>& displacement, const std::vector<double>& force) {
+  std::string csv = "displacement,force\n";
+  double last = -std::numeric_limits<double>::infinity();
+  for (std::size_t r = 0; r < displacement.size(); ++r) {
+    const std::string d = fmt::format("{:.6f}", 1e3 * displacement[r]);
+    if (const double mm = std::stod(d); mm > last) {
+      csv += fmt::format("{},{:.6f}\n", d, force[r]);
+      last = mm;
+    }
+  }
+  return csv;
 }
 
 SealedSet make_truth_datasets(const BlindTest& b, const material::Library& library,

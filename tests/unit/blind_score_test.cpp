@@ -20,6 +20,13 @@ namespace {
 
 using namespace stalk::diagnose;
 
+TEST_CASE("a recorded curve keeps only rows that advance at the CSV's resolution", "[blind]") {
+  // 1.0000004 µm rounds to the 0.001000 mm of the row before: the reader would refuse it.
+  const std::string csv =
+      diagnose::curve_csv({0.0, 1e-6, 1.0000004e-6, 2e-6, 1.9e-6}, {1.0, 2.0, 3.0, 4.0, 5.0});
+  CHECK(csv == "displacement,force\n0.000000,1.000000\n0.001000,2.000000\n0.002000,4.000000\n");
+}
+
 TEST_CASE("SHA-256 of the FIPS 180-4 examples", "[blind]") {
   CHECK(base::sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
   CHECK(base::sha256_hex("abc") ==
