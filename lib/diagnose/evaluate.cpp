@@ -178,9 +178,7 @@ std::vector<GapRow> Evaluator::rows(const PointValues& v) const {
 
 std::filesystem::path Evaluator::run_folder(const std::filesystem::path& folder, int point,
                                             int c) const {
-  const std::size_t run =
-      (static_cast<std::size_t>(point) * d_.cases.size() + static_cast<std::size_t>(c)) * n_rep_;
-  return folder / "runs" / fmt::format("{:04d}", run);
+  return folder / "runs" / fmt::format("{:04d}", first_run(point, c));
 }
 
 bool is_usable(const study::RunRecord& rec) {
@@ -273,22 +271,19 @@ std::vector<std::vector<double>> resolution_sd(const Diagnosis& d, const std::ve
           "its resolution SD is 0",
           rows[r].name, rows[r].case_name, d.resolution));
   }
-  // The fitted rows with a change, and J's rows there: a row without one takes no part.
-  std::vector<std::size_t> kept;
-  for (const int w : which)
-    if (std::isfinite(change[static_cast<std::size_t>(w)]))
-      kept.push_back(static_cast<std::size_t>(w));
+  // The positions in `which` of the fitted rows with a change, and J's rows there: a row
+  // without one takes no part.
+  std::vector<Eigen::Index> kept;
+  for (std::size_t i = 0; i < which.size(); ++i)
+    if (std::isfinite(change[static_cast<std::size_t>(which[i])]))
+      kept.push_back(static_cast<Eigen::Index>(i));
+  const auto row_of = [&](std::size_t k) { return static_cast<std::size_t>(which[kept[k]]); };
   Eigen::VectorXd fitted(static_cast<Eigen::Index>(kept.size()));
-  Eigen::MatrixXd sub(static_cast<Eigen::Index>(kept.size()), jac.cols());
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    const auto at = static_cast<Eigen::Index>(
-        std::find(which.begin(), which.end(), static_cast<int>(kept[i])) - which.begin());
-    fitted(static_cast<Eigen::Index>(i)) = change[kept[i]] / rows[kept[i]].se;
-    sub.row(static_cast<Eigen::Index>(i)) = jac.row(at);
-  }
-  const Eigen::VectorXd left = unabsorbed(fitted, sub, 1.0 / kParameterHalfRange);
-  for (std::size_t i = 0; i < kept.size(); ++i)
-    change[kept[i]] = left(static_cast<Eigen::Index>(i)) * rows[kept[i]].se;
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    fitted(static_cast<Eigen::Index>(k)) = change[row_of(k)] / rows[row_of(k)].se;
+  const Eigen::VectorXd left = unabsorbed(fitted, jac(kept, Eigen::all), 1.0 / kParameterHalfRange);
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    change[row_of(k)] = left(static_cast<Eigen::Index>(k)) * rows[row_of(k)].se;
   std::vector<std::vector<double>> sd(base.size());
   for (std::size_t r = 0; r < rows.size(); ++r) {
     std::vector<double>& in_case = sd[static_cast<std::size_t>(rows[r].load_case)];

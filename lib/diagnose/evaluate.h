@@ -54,6 +54,11 @@ class Evaluator {
   /// Each row's resolution SD s_d, per load case and quantity (empty: none), from then on.
   void set_resolution(std::vector<std::vector<double>> sd) { resolution_sd_ = std::move(sd); }
 
+  /// The index of the first replicate of `point` in load case c of a point study.
+  std::size_t first_run(int point, int c) const {
+    return (static_cast<std::size_t>(point) * d_.cases.size() + static_cast<std::size_t>(c)) *
+           n_rep_;
+  }
   /// The folder of the first replicate of `point` in load case c of a point study.
   std::filesystem::path run_folder(const std::filesystem::path& folder, int point, int c) const;
 

@@ -133,17 +133,21 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
     return jac;
   };
 
+  // A point whose run in some load case gave no curve stops the diagnosis.
+  const auto require_usable = [&](int point, const std::string& what) {
+    for (int c = 0; c < n_cases; ++c)
+      if (const auto& rec = sig_records[ev.first_run(point, c)]; !is_usable(rec))
+        throw std::runtime_error(fmt::format("{} in load case {} {}: {}", what,
+                                             d.cases[static_cast<std::size_t>(c)].load_case,
+                                             rec.status, rec.error));
+  };
+  require_usable(0, "the base model's run");
+
   // The base model's gap, each row's SE with its resolution SD.
   const PointValues base_values = ev.values(sig, sig_records, sig_folder, 0, 0.0);
   if (resolution_point >= 0) {
-    for (int c = 0; c < n_cases; ++c) {
-      const auto& rec =
-          sig_records[static_cast<std::size_t>(resolution_point * n_cases + c) * ev.n_replicates()];
-      if (!is_usable(rec))
-        throw std::runtime_error(fmt::format(
-            "the resolution run (particles × {:g}) in load case {} {}: {}", d.resolution,
-            d.cases[static_cast<std::size_t>(c)].load_case, rec.status, rec.error));
-    }
+    require_usable(resolution_point,
+                   fmt::format("the resolution run (particles × {:g})", d.resolution));
     const std::vector<GapRow> plain = ev.rows(base_values);
     const std::vector<int> which = fitted_rows(plain);
     res.resolution_sd =
@@ -157,12 +161,8 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   res.base.overrides.assign(static_cast<std::size_t>(n_cases), {});
   for (int c = 0; c < n_cases; ++c) {
     res.base.runs.push_back(ev.run_folder(sig_folder, 0, c));
-    const auto& rec = sig_records[static_cast<std::size_t>(c) * ev.n_replicates()];
-    if (!is_usable(rec))
-      throw std::runtime_error(fmt::format("the base model's run in load case {} {}: {}",
-                                           d.cases[static_cast<std::size_t>(c)].load_case,
-                                           rec.status, rec.error));
-    res.breaks.push_back(rec.summary.value("breaks", nlohmann::json::object()));
+    res.breaks.push_back(
+        sig_records[ev.first_run(0, c)].summary.value("breaks", nlohmann::json::object()));
   }
   finish_gap(res.base, nullptr);
 
