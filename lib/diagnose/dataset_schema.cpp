@@ -117,6 +117,12 @@ struct DatasetSchemas {
             "the base model is run once more with every particle's radius and contact radius × k "
             "(and so its wall, 2 r per ring), and each row's SE gains, as a known SD, the part of "
             "that change the base parameters cannot take up (theory §23.2).");
+    diagnosis.choice("resolution_covariance", {"rank_one", "diagonal"})
+        .fallback("rank_one")
+        .doc(
+            "How the resolution SDs enter every χ² over several rows: as one direction across "
+            "the rows (rank_one: only the part of the gap along the particle size's change is "
+            "discounted) or as independent SDs (diagonal: each row widened on its own).");
     diagnosis.integer("confirm_effects")
         .at_least(0)
         .at_most(3)

@@ -222,6 +222,9 @@ Diagnosis read_diagnosis_model(const config::Document& doc, const material::Libr
     r.fail("resolution", fmt::format("expected 0 (no resolution run) or a particle-size factor "
                                      "in [0.5, 0.95] or [1.05, 2], found {:g}",
                                      d.resolution));
+  d.resolution_covariance = r.text("resolution_covariance") == "diagonal"
+                                ? ResolutionCovariance::diagonal
+                                : ResolutionCovariance::rank_one;
   d.confirm_effects = static_cast<int>(r.integer("confirm_effects"));
   d.iterations = static_cast<int>(r.integer("iterations"));
   d.feature_options.toe_compensation = r.boolean("toe_compensation");

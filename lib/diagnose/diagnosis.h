@@ -62,6 +62,9 @@ struct Diagnosis {
   /// resolution SD is the part of the base model's change with every particle's radius and
   /// contact radius × k that the base parameters cannot take up (theory §23.2).
   double resolution = 0.0;
+  /// `resolution_covariance`: the rows' resolution shifts as one direction (a rank-one
+  /// covariance, whitened in every χ²) or as independent SDs (theory §23.2).
+  ResolutionCovariance resolution_covariance = ResolutionCovariance::rank_one;
   int confirm_effects = 1;
   int iterations = 2;                ///< Gauss–Newton steps after the linear one
   std::filesystem::path signatures;  ///< "" for <out>/signatures

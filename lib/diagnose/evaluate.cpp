@@ -167,8 +167,9 @@ std::vector<GapRow> Evaluator::rows(const PointValues& v) const {
       const Stats st = stats(v[c][k]);
       r.simulated = st.mean, r.n_simulated = std::max(1, st.n);
       r.simulated_sd = st.n > 1 ? st.sd : 0.0;
-      if (c < resolution_sd_.size() && k < resolution_sd_[c].size())
-        r.resolution_sd = resolution_sd_[c][k];
+      if (c < resolution_shift_.size() && k < resolution_shift_[c].size())
+        r.resolution_shift = resolution_shift_[c][k];
+      r.resolution_joint = d_.resolution_covariance == ResolutionCovariance::rank_one;
       rows.push_back(r);
     }
   }
@@ -255,11 +256,10 @@ Eigen::VectorXd standardised_residual(const std::vector<GapRow>& rows,
   return r;
 }
 
-std::vector<std::vector<double>> resolution_sd(const Diagnosis& d, const std::vector<GapRow>& rows,
-                                               const std::vector<int>& which,
-                                               const Eigen::MatrixXd& jac, const PointValues& base,
-                                               const PointValues& scaled,
-                                               std::vector<std::string>& notes) {
+std::vector<std::vector<double>> resolution_shift(
+    const Diagnosis& d, const std::vector<GapRow>& rows, const std::vector<int>& which,
+    const Eigen::MatrixXd& jac, const PointValues& base, const PointValues& scaled,
+    std::vector<std::string>& notes) {
   const std::vector<std::size_t> q = quantity_indices(rows, static_cast<int>(base.size()));
   std::vector<double> change(rows.size());  // y(k r) − y(r), NaN without a value
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -284,13 +284,13 @@ std::vector<std::vector<double>> resolution_sd(const Diagnosis& d, const std::ve
   const Eigen::VectorXd left = unabsorbed(fitted, jac(kept, Eigen::all), 1.0 / kParameterHalfRange);
   for (std::size_t k = 0; k < kept.size(); ++k)
     change[row_of(k)] = left(static_cast<Eigen::Index>(k)) * rows[row_of(k)].se;
-  std::vector<std::vector<double>> sd(base.size());
+  std::vector<std::vector<double>> shift(base.size());
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    std::vector<double>& in_case = sd[static_cast<std::size_t>(rows[r].load_case)];
+    std::vector<double>& in_case = shift[static_cast<std::size_t>(rows[r].load_case)];
     in_case.resize(std::max(in_case.size(), q[r] + 1), 0.0);
-    in_case[q[r]] = std::isfinite(change[r]) ? std::abs(change[r]) : 0.0;
+    in_case[q[r]] = std::isfinite(change[r]) ? change[r] : 0.0;
   }
-  return sd;
+  return shift;
 }
 
 }  // namespace stalk::diagnose

@@ -51,8 +51,11 @@ class Evaluator {
   /// The gap rows (scored, not controlled) of a point's values.
   std::vector<GapRow> rows(const PointValues& v) const;
 
-  /// Each row's resolution SD s_d, per load case and quantity (empty: none), from then on.
-  void set_resolution(std::vector<std::vector<double>> sd) { resolution_sd_ = std::move(sd); }
+  /// Each row's resolution shift d (s_d = |d|), per load case and quantity (empty: none), from
+  /// then on.
+  void set_resolution(std::vector<std::vector<double>> shift) {
+    resolution_shift_ = std::move(shift);
+  }
 
   /// The index of the first replicate of `point` in load case c of a point study.
   std::size_t first_run(int point, int c) const {
@@ -71,9 +74,9 @@ class Evaluator {
   const material::Library& library_;
   std::vector<loadcase::LoadCase> cases_;
   std::size_t n_rep_ = 1;
-  std::vector<std::vector<double>> base_values_;      ///< per case, per absorbed parameter
-  std::vector<std::vector<std::string>> base_units_;  ///< their SI unit symbols
-  std::vector<std::vector<double>> resolution_sd_;    ///< per case, per quantity
+  std::vector<std::vector<double>> base_values_;       ///< per case, per absorbed parameter
+  std::vector<std::vector<std::string>> base_units_;   ///< their SI unit symbols
+  std::vector<std::vector<double>> resolution_shift_;  ///< per case, per quantity
 };
 
 /// χ², AICc, BIC and the closures against `base` (nullptr: none) of a model's rows.
@@ -105,17 +108,17 @@ Eigen::VectorXd standardised_residual(const std::vector<GapRow>& rows,
 /// The index of each row's quantity within its load case.
 std::vector<std::size_t> quantity_indices(const std::vector<GapRow>& rows, int n_cases);
 
-/// The resolution SD of every row (theory §23.2), per load case and quantity: of the change
-/// from `base` to `scaled` (the model with its particles × k) over the fitted rows `which`,
-/// standardised by their SEs without it, what the columns of `jac` (the absorbed parameters'
-/// sensitivities over `which`, same units) cannot take up within the rank rule of the
-/// attribution (σ ≥ 1/ln 3), back in the row's units; the whole change |y(k r) − y(r)| in a row
-/// outside `which` (held out, or without an SD). A row without a value in either point takes no
-/// part in the projection and gets 0 (with a note when it has an SD).
-std::vector<std::vector<double>> resolution_sd(const Diagnosis& d, const std::vector<GapRow>& rows,
-                                               const std::vector<int>& which,
-                                               const Eigen::MatrixXd& jac, const PointValues& base,
-                                               const PointValues& scaled,
-                                               std::vector<std::string>& notes);
+/// The resolution shift d of every row (theory §23.2; its SD s_d = |d|), per load case and
+/// quantity: of the change from `base` to `scaled` (the model with its particles × k) over the
+/// fitted rows `which`, standardised by their SEs without it, what the columns of `jac` (the
+/// absorbed parameters' sensitivities over `which`, same units) cannot take up within the rank
+/// rule of the attribution (σ ≥ 1/ln 3), back in the row's units and with its sign; the whole
+/// change y(k r) − y(r) in a row outside `which` (held out, or without an SD). A row without a
+/// value in either point takes no part in the projection and gets 0 (with a note when it has
+/// an SD).
+std::vector<std::vector<double>> resolution_shift(
+    const Diagnosis& d, const std::vector<GapRow>& rows, const std::vector<int>& which,
+    const Eigen::MatrixXd& jac, const PointValues& base, const PointValues& scaled,
+    std::vector<std::string>& notes);
 
 }  // namespace stalk::diagnose

@@ -40,18 +40,38 @@ double normal_score(double z, double dof) {
   return boost::math::quantile(boost::math::complement(boost::math::normal(), tail));
 }
 
+namespace {
+
+/// A row's replicate variances s²/n and s_y²/n_y with their degrees of freedom (∞: known).
+struct Variances {
+  double measured, measured_dof, simulated, simulated_dof;
+};
+
+Variances variances(const GapRow& r) {
+  return {std::isfinite(r.measured_sd) && r.n > 0 ? r.measured_sd * r.measured_sd / r.n : kNaN,
+          r.sd_assumed || r.n <= 1 ? kInf : r.n - 1.0,
+          std::isfinite(r.simulated_sd) && r.n_simulated > 1
+              ? r.simulated_sd * r.simulated_sd / r.n_simulated
+              : 0.0,
+          r.n_simulated > 1 ? r.n_simulated - 1.0 : kInf};
+}
+
+/// SE⁰, the SE without s_d, of a row whose shift is joint and leaves some SE (else 0).
+double joint_se(const GapRow& r) {
+  if (!r.resolution_joint || r.resolution_shift == 0.0) return 0.0;
+  const double left = r.se * r.se - r.resolution_shift * r.resolution_shift;
+  return left > 1e-24 * r.se * r.se ? std::sqrt(left) : 0.0;
+}
+
+}  // namespace
+
 void score_rows(std::vector<GapRow>& rows) {
   for (GapRow& r : rows) {
     r.relative_error = r.measured != 0 ? (r.simulated - r.measured) / std::abs(r.measured) : kNaN;
-    const double var_m =
-        std::isfinite(r.measured_sd) && r.n > 0 ? r.measured_sd * r.measured_sd / r.n : kNaN;
-    const double var_s = std::isfinite(r.simulated_sd) && r.n_simulated > 1
-                             ? r.simulated_sd * r.simulated_sd / r.n_simulated
-                             : 0.0;
-    const double var_d = r.resolution_sd * r.resolution_sd;
-    r.se = std::sqrt(var_m + var_s + var_d);
-    r.dof = welch_dof(var_m, r.sd_assumed || r.n <= 1 ? kInf : r.n - 1.0, var_s,
-                      r.n_simulated > 1 ? r.n_simulated - 1.0 : kInf, var_d);
+    const Variances v = variances(r);
+    const double var_d = r.resolution_shift * r.resolution_shift;
+    r.se = std::sqrt(v.measured + v.simulated + var_d);
+    r.dof = welch_dof(v.measured, v.measured_dof, v.simulated, v.simulated_dof, var_d);
     if (std::isfinite(r.se) && r.se > 0 && std::isfinite(r.simulated)) {
       r.z = (r.simulated - r.measured) / r.se;
       r.p = 2 * upper_tail(r.z, r.dof);
@@ -59,6 +79,20 @@ void score_rows(std::vector<GapRow>& rows) {
       r.z = r.p = kNaN;
     }
   }
+}
+
+Eigen::MatrixXd whitening(const std::vector<GapRow>& rows, const std::vector<int>& which) {
+  const auto n = static_cast<Eigen::Index>(which.size());
+  Eigen::VectorXd h = Eigen::VectorXd::Zero(n), scale = Eigen::VectorXd::Ones(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const GapRow& r = rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])];
+    if (const double se0 = joint_se(r); se0 > 0)
+      scale(i) = r.se / se0, h(i) = r.resolution_shift / se0;
+  }
+  const double hh = h.squaredNorm();
+  Eigen::MatrixXd w = Eigen::MatrixXd::Identity(n, n);
+  if (hh > 0) w -= (1.0 - 1.0 / std::sqrt(1.0 + hh)) / hh * h * h.transpose();
+  return w * scale.asDiagonal();
 }
 
 void control_rows(std::vector<GapRow>& rows, Control control, double alpha) {
@@ -87,22 +121,41 @@ void control_rows(std::vector<GapRow>& rows, Control control, double alpha) {
     rows[k].flagged = rows[k].controlled < alpha;
 }
 
+std::vector<int> scored_rows(const std::vector<GapRow>& rows, bool held_out) {
+  std::vector<int> which;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (rows[k].held_out == held_out && std::isfinite(rows[k].z))
+      which.push_back(static_cast<int>(k));
+  return which;
+}
+
 double chi_square(const std::vector<GapRow>& rows, bool held_out, int& n) {
-  double sum = 0;
-  n = 0;
-  for (const GapRow& r : rows)
-    if (r.held_out == held_out && std::isfinite(r.z)) sum += r.z * r.z, ++n;
-  return sum;
+  const std::vector<int> which = scored_rows(rows, held_out);
+  n = static_cast<int>(which.size());
+  Eigen::VectorXd z(n);
+  for (int i = 0; i < n; ++i)
+    z(i) = rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])].z;
+  return (whitening(rows, which) * z).squaredNorm();
 }
 
 double chi_square_t(const std::vector<GapRow>& rows, bool held_out) {
-  double sum = 0;
-  for (const GapRow& r : rows)
-    if (r.held_out == held_out && std::isfinite(r.z)) {
-      const double q = normal_score(r.z, r.dof);
-      sum += q * q;
+  const std::vector<int> which = scored_rows(rows, held_out);
+  const auto n = static_cast<Eigen::Index>(which.size());
+  // The signed normal scores, each in the table's SE units so that W takes them to SE⁰'s.
+  Eigen::VectorXd q(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const GapRow& r = rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])];
+    const double se0 = joint_se(r);
+    if (se0 > 0) {
+      const Variances v = variances(r);
+      const double z0 = r.z * r.se / se0;
+      const double dof0 = welch_dof(v.measured, v.measured_dof, v.simulated, v.simulated_dof, 0);
+      q(i) = std::copysign(normal_score(z0, dof0), z0) * se0 / r.se;
+    } else {
+      q(i) = std::copysign(normal_score(r.z, r.dof), r.z);
     }
-  return sum;
+  }
+  return (whitening(rows, which) * q).squaredNorm();
 }
 
 double chi_square_tail(double x, double dof) {

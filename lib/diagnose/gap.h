@@ -16,6 +16,13 @@
 //         E z² = ν/(ν − 2) = 3 and Σ z² against χ²_N would call a right model wrong
 //   Benjamini–Hochberg q over the m rows with a p: q_(i) = min_{j ≥ i} m p_(j)/j (FDR);
 //   Holm: p_(i) → max_{j ≤ i} min(1, (m − j + 1) p_(j)) (family-wise).
+// The resolution shifts d_i (s_d = |d_i|) are one direction across the rows when `joint`
+// (theory §23.2): the rows' covariance is C = diag(SE⁰²) + d dᵀ, SE⁰ the SE without s_d, of
+// which the table's SE is the diagonal. Every χ² over several rows is then taken in the
+// whitened frame w = (I − c ĥ ĥᵀ) z⁰, z⁰_i = (y_i − ȳ_i)/SE⁰_i, h_i = d_i/SE⁰_i,
+// c = 1 − 1/√(1 + |h|²), for which wᵀw = rᵀ C⁻¹ r (Sherman–Morrison): only the part of the
+// gap along the particle size's direction is discounted. χ²_t whitens the normal scores of z⁰
+// for the Welch ν without s_d the same way.
 // A row is flagged when its controlled value is below α. A quantity the source gives without
 // an SD has no z unless the diagnosis assumes a coefficient of variation (`assumed_cv`); the
 // table says which.
@@ -24,6 +31,8 @@
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <Eigen/Dense>
 
 namespace stalk::diagnose {
 
@@ -39,8 +48,9 @@ struct GapRow {
   bool sd_assumed = false;  ///< the SD is assumed_cv · |mean|
   double simulated = 0.0, simulated_sd = 0.0;
   int n_simulated = 1;
-  double resolution_sd = 0.0;  ///< s_d: the particle size's unabsorbed change (theory §23.2)
-  double se = 0.0;             ///< the SE above (NaN without an SD)
+  double resolution_shift = 0.0;  ///< d: the particle size's unabsorbed change, s_d = |d| (§23.2)
+  bool resolution_joint = false;  ///< the rows' shifts are one direction (rank-one covariance)
+  double se = 0.0;                ///< the SE above (NaN without an SD)
   double dof = std::numeric_limits<double>::infinity();  ///< ν above (∞: the SE is known)
   double relative_error = 0.0, z = 0.0, p = 0.0, controlled = 0.0;
   bool flagged = false;
@@ -48,16 +58,29 @@ struct GapRow {
 
 enum class Control { benjamini_hochberg, holm };
 
+/// How the rows' resolution shifts enter a χ² over several rows: as one direction (C above)
+/// or as independent known SDs.
+enum class ResolutionCovariance { rank_one, diagonal };
+
 /// Fills se, dof, relative_error, z, p of each row.
 void score_rows(std::vector<GapRow>& rows);
 
 /// Fills `controlled` (q or Holm's adjusted p) and `flagged` over the rows with a finite p.
 void control_rows(std::vector<GapRow>& rows, Control control, double alpha);
 
-/// Σ z² over the rows (finite z), and their count.
+/// The matrix W that whitens the rows listed in `which`: for v_i = (y_i − ȳ_i)/SE_i (any
+/// change standardised by the table's SE), W v = (I − c ĥ ĥᵀ) z⁰ has unit covariance under
+/// C above. The identity when no row listed has a joint shift.
+Eigen::MatrixXd whitening(const std::vector<GapRow>& rows, const std::vector<int>& which);
+
+/// The rows with held_out == `held_out` and a finite z.
+std::vector<int> scored_rows(const std::vector<GapRow>& rows, bool held_out);
+
+/// |W z|² over the rows (finite z; Σ z² without joint shifts), and their count.
 double chi_square(const std::vector<GapRow>& rows, bool held_out, int& n);
 
-/// Σ q² over the same rows: the normal scores of their z for their ν.
+/// The same of the rows' normal scores: Σ q² of their z for their ν, or with joint shifts the
+/// whitened normal scores of z⁰ for the ν without s_d.
 double chi_square_t(const std::vector<GapRow>& rows, bool held_out);
 
 /// q = Φ⁻¹(1 − p/2) with p = 2 P(t_ν > |z|); |z| itself for ν = ∞ (or ν ≤ 0); where the tail

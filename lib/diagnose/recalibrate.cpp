@@ -204,7 +204,8 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
     }
     const std::vector<std::size_t> q = quantity_indices(best.rows, ev.n_cases());
     const double compliance = transform ? best_s : 0.0;
-    lin.r = standardised_residual(best.rows, which);
+    const Eigen::MatrixXd white = whitening(best.rows, which);
+    lin.r = white * standardised_residual(best.rows, which);
     lin.a = Eigen::MatrixXd::Zero(lin.r.size(), n_v);
     int point = 0;
     for (Eigen::Index k = 0; k < n_v; ++k) {
@@ -224,7 +225,7 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
                     ev.values(sens.study, sens.records, sens.dir, point++, compliance), h);
       for (Eigen::Index i = 0; i < col.size(); ++i)
         if (!std::isfinite(col(i))) col(i) = 0.0;
-      lin.a.col(k) = col * scale[static_cast<std::size_t>(k)];
+      lin.a.col(k) = white * col * scale[static_cast<std::size_t>(k)];
     }
     ++step;
   }

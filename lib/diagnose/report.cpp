@@ -46,7 +46,8 @@ nlohmann::json row_json(const GapRow& r) {
           {"simulated", num(r.simulated)},
           {"simulated_sd", num(r.simulated_sd)},
           {"n_simulated", r.n_simulated},
-          {"resolution_sd", num(r.resolution_sd)},
+          {"resolution_sd", num(std::abs(r.resolution_shift))},
+          {"resolution_shift", num(r.resolution_shift)},
           {"se", num(r.se)},
           {"dof", num(r.dof)},
           {"relative_error", num(r.relative_error)},
@@ -89,7 +90,7 @@ std::string gap_table(const std::vector<GapRow>& rows, bool controlled, const st
                                ? " ± " + shown(r.measured_sd, r.unit) + (r.sd_assumed ? "*" : "")
                                : " (no SD)";
     const std::string resolution =
-        r.resolution_sd > 0 ? " ± " + shown(r.resolution_sd, r.unit) + "†" : "";
+        r.resolution_shift != 0 ? " ± " + shown(std::abs(r.resolution_shift), r.unit) + "†" : "";
     t +=
         fmt::format("| {}{} | {} | {} | {}{}, {} | {}{} | {} | {} |", r.case_name,
                     r.held_out ? " (held out)" : "", r.phase, r.name, shown(r.measured, r.unit), sd,
@@ -189,6 +190,8 @@ nlohmann::json to_json(const Diagnosis& d, const DiagnosisResult& res) {
                           : nlohmann::json()},
           {"where", model_json(res.base)},
           {"resolution", d.resolution},
+          {"resolution_covariance",
+           d.resolution_covariance == ResolutionCovariance::diagonal ? "diagonal" : "rank_one"},
           {"breaks", res.breaks},
           {"which",
            {{"n", a.n},
@@ -239,8 +242,12 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
       d.resolution != 0
           ? fmt::format(" † the resolution SD s_d: of the base model's change with its "
                         "particles × {:g}, the part recalibration cannot take up (the whole "
-                        "change in a held-out row), a known term of the SE.",
-                        d.resolution)
+                        "change in a held-out row), a known term of the SE.{}",
+                        d.resolution,
+                        d.resolution_covariance == ResolutionCovariance::rank_one
+                            ? " The rows' shifts are one direction: every χ² below discounts "
+                              "only the part of the gap along it (covariance diag(SE⁰²) + d dᵀ)."
+                            : "")
           : "");
   md += gap_table(res.base.rows, true, q) + "\n";
   for (const DiagnosisCase& c : d.cases) {

@@ -41,7 +41,7 @@ ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
                           const DiagnosisResult& res, int e, const std::filesystem::path& folder,
                           const DiagnosisControl& control) {
   Evaluator ev(d, library);
-  ev.set_resolution(res.resolution_sd);
+  ev.set_resolution(res.resolution_shift);
   return recalibrate(ev, start_at_base(d, res, e), res.base, folder, control);
 }
 
@@ -150,10 +150,10 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
                    fmt::format("the resolution run (particles × {:g})", d.resolution));
     const std::vector<GapRow> plain = ev.rows(base_values);
     const std::vector<int> which = fitted_rows(plain);
-    res.resolution_sd =
-        resolution_sd(d, plain, which, absorbed_jacobian(plain, which, nullptr), base_values,
-                      ev.values(sig, sig_records, sig_folder, resolution_point, 0.0), res.notes);
-    ev.set_resolution(res.resolution_sd);
+    res.resolution_shift =
+        resolution_shift(d, plain, which, absorbed_jacobian(plain, which, nullptr), base_values,
+                         ev.values(sig, sig_records, sig_folder, resolution_point, 0.0), res.notes);
+    ev.set_resolution(res.resolution_shift);
   }
   res.base.label = "base";
   res.base.rows = ev.rows(base_values);
@@ -166,7 +166,8 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   }
   finish_gap(res.base, nullptr);
 
-  // Stage 2: the linear attribution over the calibration load cases' rows.
+  // Stage 2: the linear attribution over the calibration load cases' rows, every vector in the
+  // rows' whitened frame (the identity without joint resolution shifts).
   res.attribution_rows = fitted_rows(res.base.rows);
   const std::vector<int>& which = res.attribution_rows;
   const std::vector<std::size_t> q = quantity_indices(res.base.rows, n_cases);
@@ -208,7 +209,8 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
     }
     sigm.col(e) = col;
   }
-  res.attribution = attribute(resid, jac, sigm, ranges, d.alpha);
+  const Eigen::MatrixXd white = whitening(res.base.rows, which);
+  res.attribution = attribute(white * resid, white * jac, white * sigm, ranges, d.alpha);
 
   // Stage 3: recalibration alone, and with each top effect, run (recalibrate.h).
   res.active.assign(static_cast<std::size_t>(n_absorb), false);

@@ -54,9 +54,9 @@ struct DiagnosisResult {
   Attribution attribution;
   std::vector<ModelGap> confirmed;  ///< recalibrated, then with each top effect
   std::vector<bool> active;         ///< per absorbed parameter: any row feels it
-  /// Per load case and quantity, the resolution SD s_d of the base model (resolution_sd in
-  /// evaluate.h; empty without `resolution`).
-  std::vector<std::vector<double>> resolution_sd;
+  /// Per load case and quantity, the resolution shift d of the base model, s_d = |d|
+  /// (resolution_shift in evaluate.h; empty without `resolution`).
+  std::vector<std::vector<double>> resolution_shift;
   /// The verdict on the models run (theory §23.5): undetermined, consistent, explained, partly
   /// explained or unexplained, with the effect named (index in Diagnosis::effects, or −1) and
   /// the line that says it.

@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include <fmt/format.h>
-#include <Eigen/SVD>
+#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
 #include "diagnose/attribution.h"
@@ -189,9 +189,31 @@ TEST_CASE("a diagnosis with a resolution run widens each row's SE by its unabsor
   }
   // Three rows, two absorbed directions: one direction of the change is left, in SEs.
   CHECK(largest > 0.01);
-  // The rows of the recalibrated model carry the same SDs.
+  // The rows of the recalibrated model carry the same shifts.
   for (std::size_t i = 0; i < rows.size(); ++i)
-    CHECK(j["how_far"][0]["rows"][i]["resolution_sd"] == rows[i]["resolution_sd"]);
+    CHECK(j["how_far"][0]["rows"][i]["resolution_shift"] == rows[i]["resolution_shift"]);
+  // The shifts are one direction (the default): the base χ², and the attribution's, are
+  // Δᵀ C⁻¹ Δ with C = diag(s²/n) + d dᵀ, not the Σ z² of independent SDs.
+  CHECK(j["resolution_covariance"] == "rank_one");
+  const auto n_rows = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n_rows, n_rows);
+  Eigen::VectorXd delta(n_rows), shift(n_rows);
+  double sum_z = 0;
+  for (Eigen::Index i = 0; i < n_rows; ++i) {
+    const auto& r = rows[static_cast<std::size_t>(i)];
+    const double sd = r["measured_sd"].get<double>();
+    c(i, i) = sd * sd / r["n"].get<double>();
+    shift(i) = r["resolution_shift"].get<double>();
+    CHECK(r["resolution_sd"].get<double>() == std::abs(shift(i)));
+    delta(i) = r["simulated"].get<double>() - r["measured"].get<double>();
+    sum_z += r["z"].get<double>() * r["z"].get<double>();
+  }
+  c += shift * shift.transpose();
+  const double gls = delta.dot(c.ldlt().solve(delta));
+  INFO("χ² rank one " << gls << ", Σ z² " << sum_z);
+  CHECK(j["where"]["chi2"].get<double>() == Approx(gls).epsilon(1e-9));
+  CHECK(j["which"]["chi2_base"].get<double>() == Approx(gls).epsilon(1e-9));
+  CHECK(gls != Approx(sum_z).epsilon(1e-6));
   std::filesystem::remove_all(out);
 }
 

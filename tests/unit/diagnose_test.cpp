@@ -137,7 +137,7 @@ TEST_CASE("z, closure and the information criteria", "[diagnose]") {
   STALK_CHECK_REL(rows[0].dof, 4.88347205707491, 1e-12);
   // A resolution SD is known: it adds to the SE and to Welch's numerator only,
   // ν = (a + b + d)²/(a²/3 + b²/2) with d = 0.4² (the same a, b).
-  rows[0].resolution_sd = 0.4;
+  rows[0].resolution_shift = -0.4;  // its sign does not enter a row's own SE
   score_rows(rows);
   const double a = 0.25 / 4, b = 0.09 / 3, d = 0.16;
   STALK_CHECK_REL(rows[0].se, std::sqrt(a + b + d), 1e-12);
@@ -148,7 +148,7 @@ TEST_CASE("z, closure and the information criteria", "[diagnose]") {
   score_rows(rows);
   CHECK(std::isinf(rows[0].dof));
   STALK_CHECK_REL(rows[0].se, std::sqrt(a + d), 1e-12);
-  rows[0].resolution_sd = 0.0;
+  rows[0].resolution_shift = 0.0;
   STALK_CHECK_REL(closure(30, 10, 10), 1.0, 1e-12);
   STALK_CHECK_REL(closure(30, 20, 10), 0.5, 1e-12);
   CHECK(std::isnan(closure(8, 4, 10)));  // within the floor: nothing to close
@@ -157,11 +157,11 @@ TEST_CASE("z, closure and the information criteria", "[diagnose]") {
   STALK_CHECK_REL(chi_square_tail(3.841458820694124, 1), 0.05, 1e-9);
 }
 
-TEST_CASE("the resolution SD is the change recalibration cannot take up", "[diagnose]") {
+TEST_CASE("the resolution shift is the change recalibration cannot take up", "[diagnose]") {
   // Three fitted rows of case 0 (SE 0.5, 2, 4) and two held-out rows of case 1. The particles
   // × k change the fitted rows by (1, 0, 4), (2, 0, 1) in SEs; J's one column (1, 1, 0) takes
-  // up (1, 1, 0) of it, leaving (1, −1, 1): s_d = (0.5, 2, 4). A held-out row keeps its whole
-  // change; a row without a value in the scaled run gets 0 and a note.
+  // up (1, 1, 0) of it, leaving (1, −1, 1): d = (0.5, −2, 4), with its signs. A held-out row
+  // keeps its whole change (−3); a row without a value in the scaled run gets 0 and a note.
   std::vector<GapRow> rows(5);
   const double se[] = {0.5, 2.0, 4.0, 1.0, 1.0};
   const double base[] = {10, 20, 30, 40, 50}, scaled[] = {11, 20, 34, 37, std::nan("")};
@@ -178,21 +178,21 @@ TEST_CASE("the resolution SD is the change recalibration cannot take up", "[diag
   Eigen::MatrixXd jac(3, 1);
   jac << 1, 1, 0;
   std::vector<std::string> notes;
-  const auto sd = diagnose::resolution_sd(d, rows, {0, 1, 2}, jac, v0, v1, notes);
+  const auto sd = diagnose::resolution_shift(d, rows, {0, 1, 2}, jac, v0, v1, notes);
   REQUIRE(sd.size() == 2);
   REQUIRE(sd[0].size() == 3);
   REQUIRE(sd[1].size() == 2);
   STALK_CHECK_REL(sd[0][0], 0.5, 1e-12);
-  STALK_CHECK_REL(sd[0][1], 2.0, 1e-12);
+  STALK_CHECK_REL(sd[0][1], -2.0, 1e-12);
   STALK_CHECK_REL(sd[0][2], 4.0, 1e-12);
-  STALK_CHECK_REL(sd[1][0], 3.0, 1e-12);
+  STALK_CHECK_REL(sd[1][0], -3.0, 1e-12);
   CHECK(sd[1][1] == 0.0);
   REQUIRE(notes.size() == 1);
   CHECK(notes[0].find("q4 in c1 has no value") != std::string::npos);
   // Without a column to absorb it, the fitted rows keep their whole change.
   notes.clear();
   const auto whole =
-      diagnose::resolution_sd(d, rows, {0, 1, 2}, Eigen::MatrixXd(3, 0), v0, v1, notes);
+      diagnose::resolution_shift(d, rows, {0, 1, 2}, Eigen::MatrixXd(3, 0), v0, v1, notes);
   STALK_CHECK_REL(whole[0][0], 1.0, 1e-12);
   CHECK(whole[0][1] == 0.0);
   STALK_CHECK_REL(whole[0][2], 4.0, 1e-12);
@@ -200,19 +200,102 @@ TEST_CASE("the resolution SD is the change recalibration cannot take up", "[diag
   // it) takes nothing up.
   Eigen::MatrixXd weak(3, 1);
   weak << 0.5, 0, 0;
-  const auto floor = diagnose::resolution_sd(d, rows, {0, 1, 2}, weak, v0, v1, notes);
+  const auto floor = diagnose::resolution_shift(d, rows, {0, 1, 2}, weak, v0, v1, notes);
   STALK_CHECK_REL(floor[0][0], 1.0, 1e-12);
   STALK_CHECK_REL(floor[0][2], 4.0, 1e-12);
   // A fitted row without a value takes no part: the other two are projected alone, on J's
   // rows there, (2, 1) off (1, 0) leaving (0, 1); the row itself gets 0 and a note.
   notes.clear();
   v1[0][1] = {std::nan("")};
-  const auto missing = diagnose::resolution_sd(d, rows, {0, 1, 2}, jac, v0, v1, notes);
+  const auto missing = diagnose::resolution_shift(d, rows, {0, 1, 2}, jac, v0, v1, notes);
   CHECK(missing[0][0] == Approx(0.0).margin(1e-12));
   CHECK(missing[0][1] == 0.0);
   STALK_CHECK_REL(missing[0][2], 4.0, 1e-12);
   REQUIRE(notes.size() == 2);
   CHECK(notes[0].find("q1 in c0 has no value") != std::string::npos);
+}
+
+TEST_CASE("joint resolution shifts enter every χ² as a rank-one covariance", "[diagnose]") {
+  // Four fitted rows and one held-out row, SE⁰ from replicates, shifts d one direction:
+  // C = diag(SE⁰²) + d dᵀ, and every χ² is Δᵀ C⁻¹ Δ (Δ = simulated − measured).
+  std::vector<GapRow> rows(5);
+  const double sd[] = {1.0, 2.0, 0.5, 4.0, 1.0}, shift[] = {0.3, -1.2, 0.0, 2.0, 0.7};
+  const double gap[] = {0.9, -1.5, 0.4, 3.0, 2.0};
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    rows[r].held_out = r == 4, rows[r].measured = 10.0 * (1 + r);
+    rows[r].measured_sd = sd[r], rows[r].n = 4, rows[r].sd_assumed = true;
+    rows[r].simulated = rows[r].measured + gap[r];
+    rows[r].resolution_shift = shift[r], rows[r].resolution_joint = true;
+  }
+  score_rows(rows);
+  const auto direct = [&](const std::vector<double>& g, int n) {
+    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd dv(n), delta(n);
+    for (int i = 0; i < n; ++i)
+      c(i, i) = sd[i] * sd[i] / 4, dv(i) = shift[i], delta(i) = g[static_cast<std::size_t>(i)];
+    c += dv * dv.transpose();
+    return delta.dot(c.ldlt().solve(delta));
+  };
+  int n = 0;
+  STALK_CHECK_REL(chi_square(rows, false, n), direct({0.9, -1.5, 0.4, 3.0}, 4), 1e-12);
+  CHECK(n == 4);
+  // The table's SE is C's diagonal; W whitens it: W R Wᵀ = I, R = C in the table's SE units.
+  const std::vector<int> which = scored_rows(rows, false);
+  Eigen::MatrixXd corr(4, 4);
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 4; ++k)
+      corr(i, k) = ((i == k ? sd[i] * sd[i] / 4 : 0.0) + shift[i] * shift[k]) /
+                   (rows[static_cast<std::size_t>(i)].se * rows[static_cast<std::size_t>(k)].se);
+  for (int i = 0; i < 4; ++i)
+    STALK_CHECK_REL(corr(i, i), 1.0, 1e-12);
+  const Eigen::MatrixXd w = whitening(rows, which);
+  CHECK((w * corr * w.transpose() - Eigen::MatrixXd::Identity(4, 4)).norm() < 1e-12);
+  // A gap along the shifts, Δ = α d, is discounted to α² |h|²/(1 + |h|²), h = d/SE⁰; one
+  // orthogonal to h in SE⁰ units keeps its whole Σ z⁰².
+  double hh = 0;
+  for (int i = 0; i < 4; ++i)
+    hh += shift[i] * shift[i] / (sd[i] * sd[i] / 4);
+  const double alpha = 2.5;
+  for (std::size_t r = 0; r < 4; ++r)
+    rows[r].simulated = rows[r].measured + alpha * shift[r];
+  score_rows(rows);
+  STALK_CHECK_REL(chi_square(rows, false, n), alpha * alpha * hh / (1 + hh), 1e-12);
+  STALK_CHECK_REL(chi_square_t(rows, false), alpha * alpha * hh / (1 + hh), 1e-12);  // ν = ∞
+  // z⁰ = (h₁, −h₀, 3, 0) is orthogonal to h = (h₀, h₁, 0, h₃): row 2 has no shift.
+  const double h0 = shift[0] / (sd[0] / 2), h1 = shift[1] / (sd[1] / 2);
+  const double z0[] = {h1, -h0, 3.0, 0.0};
+  for (std::size_t r = 0; r < 4; ++r)
+    rows[r].simulated = rows[r].measured + z0[r] * sd[r] / 2;
+  score_rows(rows);
+  STALK_CHECK_REL(chi_square(rows, false, n), h1 * h1 + h0 * h0 + 9.0, 1e-12);
+  // The held-out rows form their own block: one row, χ² = Δ²/(SE⁰² + d²).
+  STALK_CHECK_REL(chi_square(rows, true, n), 4.0 / (0.25 + 0.49), 1e-12);
+  CHECK(n == 1);
+  // Replicate SDs (n = 4, ν⁰ = 3): χ²_t whitens the normal scores of z⁰; without shifts it is
+  // Σ q² of the rows' own z and ν, as with independent shifts, whose χ² is Σ z².
+  for (GapRow& r : rows)
+    r.sd_assumed = false;
+  score_rows(rows);
+  const double joint_t = chi_square_t(rows, false);
+  CHECK(joint_t < chi_square(rows, false, n));  // t's tails: |q| < |z| at ν = 3
+  for (GapRow& r : rows)
+    r.resolution_joint = false;
+  score_rows(rows);
+  double sum_z = 0, sum_q = 0;
+  for (std::size_t r = 0; r < 4; ++r) {
+    sum_z += rows[r].z * rows[r].z;
+    sum_q += normal_score(rows[r].z, rows[r].dof) * normal_score(rows[r].z, rows[r].dof);
+  }
+  STALK_CHECK_REL(chi_square(rows, false, n), sum_z, 1e-12);
+  STALK_CHECK_REL(chi_square_t(rows, false), sum_q, 1e-12);
+  CHECK(whitening(rows, which).isIdentity(0.0));
+  for (GapRow& r : rows)
+    r.resolution_shift = 0.0, r.resolution_joint = true;
+  score_rows(rows);
+  sum_q = 0;
+  for (std::size_t r = 0; r < 4; ++r)
+    sum_q += normal_score(rows[r].z, 3.0) * normal_score(rows[r].z, 3.0);
+  STALK_CHECK_REL(chi_square_t(rows, false), sum_q, 1e-12);
 }
 
 TEST_CASE("the normal score of a t statistic", "[diagnose]") {
