@@ -1,6 +1,7 @@
 // Which unmodelled effect explains the gap (docs/theory.md §23.3), in the linear model of the
 // standardised residual r_i = (ȳ_i − y_i)/SE_i over the N quantities of the calibration load
-// cases:
+// cases (the caller passes r, J and S whitened, W r, W J, W S, when the rows carry joint
+// resolution shifts: gap.h):
 //   J  (N × P)  the base parameters' sensitivities, ∂y_i/∂ln p_j / SE_i (what recalibrating
 //               them could absorb);  Q an orthonormal basis of its column space (SVD, rank ρ
 //               by the singular values σ_k ≥ 1/ln 3: a direction whose whole permitted range,

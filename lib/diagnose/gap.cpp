@@ -141,21 +141,23 @@ double chi_square(const std::vector<GapRow>& rows, bool held_out, int& n) {
 double chi_square_t(const std::vector<GapRow>& rows, bool held_out) {
   const std::vector<int> which = scored_rows(rows, held_out);
   const auto n = static_cast<Eigen::Index>(which.size());
-  // The signed normal scores, each in the table's SE units so that W takes them to SE⁰'s.
-  Eigen::VectorXd q(n);
+  Eigen::VectorXd z(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    z(i) = rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])].z;
+  // Whitened first, then each component scored for its row's ν without s_d.
+  const Eigen::VectorXd w = whitening(rows, which) * z;
+  double sum = 0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const GapRow& r = rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])];
-    const double se0 = joint_se(r);
-    if (se0 > 0) {
+    double dof = r.dof;
+    if (joint_se(r) > 0) {
       const Variances v = variances(r);
-      const double z0 = r.z * r.se / se0;
-      const double dof0 = welch_dof(v.measured, v.measured_dof, v.simulated, v.simulated_dof, 0);
-      q(i) = std::copysign(normal_score(z0, dof0), z0) * se0 / r.se;
-    } else {
-      q(i) = std::copysign(normal_score(r.z, r.dof), r.z);
+      dof = welch_dof(v.measured, v.measured_dof, v.simulated, v.simulated_dof, 0);
     }
+    const double q = normal_score(w(i), dof);
+    sum += q * q;
   }
-  return (whitening(rows, which) * q).squaredNorm();
+  return sum;
 }
 
 double chi_square_tail(double x, double dof) {

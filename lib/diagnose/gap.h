@@ -20,9 +20,10 @@
 // (theory §23.2): the rows' covariance is C = diag(SE⁰²) + d dᵀ, SE⁰ the SE without s_d, of
 // which the table's SE is the diagonal. Every χ² over several rows is then taken in the
 // whitened frame w = (I − c ĥ ĥᵀ) z⁰, z⁰_i = (y_i − ȳ_i)/SE⁰_i, h_i = d_i/SE⁰_i,
-// c = 1 − 1/√(1 + |h|²), for which wᵀw = rᵀ C⁻¹ r (Sherman–Morrison): only the part of the
-// gap along the particle size's direction is discounted. χ²_t whitens the normal scores of z⁰
-// for the Welch ν without s_d the same way.
+// c = 1 − 1/√(1 + |h|²), for which wᵀw = Δᵀ C⁻¹ Δ, Δ = y − ȳ (Sherman–Morrison): only the
+// part of the gap along the particle size's direction is discounted. χ²_t = Σ q(w_i, ν⁰_i)²,
+// each whitened component's normal score for its row's Welch ν without s_d. A row with a shift
+// but no SE⁰ left (an SD of 0) stays out of h: an independent row of SE |d|.
 // A row is flagged when its controlled value is below α. A quantity the source gives without
 // an SD has no z unless the diagnosis assumes a coefficient of variation (`assumed_cv`); the
 // table says which.
@@ -79,8 +80,8 @@ std::vector<int> scored_rows(const std::vector<GapRow>& rows, bool held_out);
 /// |W z|² over the rows (finite z; Σ z² without joint shifts), and their count.
 double chi_square(const std::vector<GapRow>& rows, bool held_out, int& n);
 
-/// The same of the rows' normal scores: Σ q² of their z for their ν, or with joint shifts the
-/// whitened normal scores of z⁰ for the ν without s_d.
+/// The same of the rows' normal scores: Σ q² of their z for their ν, or with joint shifts of
+/// the whitened components w_i for each row's ν without s_d.
 double chi_square_t(const std::vector<GapRow>& rows, bool held_out);
 
 /// q = Φ⁻¹(1 − p/2) with p = 2 P(t_ν > |z|); |z| itself for ν = ∞ (or ν ≤ 0); where the tail

@@ -3,7 +3,8 @@
 // the effect's strength s, in scaled coordinates (trust_region.h: 1 is half the permitted range,
 // ln 3 of ln p, (s_max − s_min)/2 of s).
 //
-// The linear model at the base is §23.3's (the signatures: J, S_e, r). Each step solves
+// The linear model at the base is §23.3's (the signatures: J, S_e, r), and at each best point
+// r and A are whitened by that point's rows (gap.h). Each step solves
 // min |r − A δ| within |δ| ≤ Δ on the singular values ≥ 1 (trust_region_step), keeps every
 // |ln p_j| ≤ ln 3 and s in its range (s at a bound is fixed there and the parameters solved
 // again), and runs the model there in every load case (step<k>):

@@ -382,8 +382,11 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
       "§2 ({} further steps, the sensitivities run again at each best point); the best point "
       "run is kept. Closure = (χ²_base − χ²)/(χ²_base − n), the share of the gap above the "
       "replicate-scatter floor. χ²_t sums the rows' normal scores (z for Student's t with the "
-      "replicates' degrees of freedom): the verdict's tests take it.\n\n",
-      d.iterations);
+      "replicates' degrees of freedom{}): the verdict's tests take it.\n\n",
+      d.iterations,
+      d.resolution != 0 && d.resolution_covariance == ResolutionCovariance::rank_one
+          ? "; χ² and χ²_t of the whitened rows, theory §23.2"
+          : "");
   md +=
       "| model | k | χ² (n) | χ²_t | AICc | BIC | closure | held-out χ² (n) | held-out closure |\n"
       "|---|---|---|---|---|---|---|---|---|\n";

@@ -35,7 +35,7 @@ struct ModelGap {
   std::vector<GapRow> rows;
   std::vector<std::filesystem::path> runs;  ///< per load case, its (first replicate's) folder
   double chi2 = 0.0, chi2_held_out = 0.0;
-  double chi2_t = 0.0, chi2_t_held_out = 0.0;  ///< Σ q², the normal scores (gap.h): the tests'
+  double chi2_t = 0.0, chi2_t_held_out = 0.0;  ///< of the normal scores (chi_square_t): the tests'
   int n = 0, n_held_out = 0;
   double aicc = 0.0, bic = 0.0;
   double closure = 0.0, closure_held_out = 0.0;  ///< against the base model

@@ -214,6 +214,19 @@ TEST_CASE("a diagnosis with a resolution run widens each row's SE by its unabsor
   CHECK(j["where"]["chi2"].get<double>() == Approx(gls).epsilon(1e-9));
   CHECK(j["which"]["chi2_base"].get<double>() == Approx(gls).epsilon(1e-9));
   CHECK(gls != Approx(sum_z).epsilon(1e-6));
+  // Entry by entry, the attribution's residual is (I − c ĥ ĥᵀ) z⁰, h = d/SE⁰.
+  Eigen::VectorXd z0(n_rows), h(n_rows);
+  for (Eigen::Index i = 0; i < n_rows; ++i) {
+    const double se0 = std::sqrt(c(i, i) - shift(i) * shift(i));
+    z0(i) = -delta(i) / se0, h(i) = shift(i) / se0;
+  }
+  const Eigen::VectorXd white =
+      z0 - (1 - 1 / std::sqrt(1 + h.squaredNorm())) * h * (h.dot(z0) / h.squaredNorm());
+  const auto& linear = j["which"]["rows"];
+  REQUIRE(static_cast<Eigen::Index>(linear.size()) == n_rows);
+  for (Eigen::Index i = 0; i < n_rows; ++i)
+    CHECK(linear[static_cast<std::size_t>(i)]["residual"].get<double>() ==
+          Approx(white(i)).epsilon(1e-9).margin(1e-12));
   std::filesystem::remove_all(out);
 }
 

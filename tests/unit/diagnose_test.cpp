@@ -216,29 +216,35 @@ TEST_CASE("the resolution shift is the change recalibration cannot take up", "[d
 }
 
 TEST_CASE("joint resolution shifts enter every χ² as a rank-one covariance", "[diagnose]") {
-  // Four fitted rows and one held-out row, SE⁰ from replicates, shifts d one direction:
-  // C = diag(SE⁰²) + d dᵀ, and every χ² is Δᵀ C⁻¹ Δ (Δ = simulated − measured).
-  std::vector<GapRow> rows(5);
-  const double sd[] = {1.0, 2.0, 0.5, 4.0, 1.0}, shift[] = {0.3, -1.2, 0.0, 2.0, 0.7};
-  const double gap[] = {0.9, -1.5, 0.4, 3.0, 2.0};
+  // Four fitted rows and two held-out ones, SE⁰ from four replicates, shifts d one direction:
+  // C = diag(SE⁰²) + d dᵀ over each block, and every χ² is Δᵀ C⁻¹ Δ (Δ = simulated − measured).
+  std::vector<GapRow> rows(6);
+  const double sd[] = {1.0, 2.0, 0.5, 4.0, 1.0, 2.0}, shift[] = {0.3, -1.2, 0.0, 2.0, 0.7, -0.5};
+  const double gap[] = {0.9, -1.5, 0.4, 3.0, 2.0, 1.0};
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    rows[r].held_out = r == 4, rows[r].measured = 10.0 * (1 + r);
+    rows[r].held_out = r >= 4, rows[r].measured = 10.0 * (1 + r);
     rows[r].measured_sd = sd[r], rows[r].n = 4, rows[r].sd_assumed = true;
     rows[r].simulated = rows[r].measured + gap[r];
     rows[r].resolution_shift = shift[r], rows[r].resolution_joint = true;
   }
   score_rows(rows);
-  const auto direct = [&](const std::vector<double>& g, int n) {
+  // Δᵀ C⁻¹ Δ by a direct solve over the rows first … first + n − 1.
+  const auto direct = [&](int first, int n) {
     Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd dv(n), delta(n);
-    for (int i = 0; i < n; ++i)
-      c(i, i) = sd[i] * sd[i] / 4, dv(i) = shift[i], delta(i) = g[static_cast<std::size_t>(i)];
+    for (int i = 0; i < n; ++i) {
+      const auto& r = rows[static_cast<std::size_t>(first + i)];
+      c(i, i) = sd[first + i] * sd[first + i] / 4, dv(i) = shift[first + i];
+      delta(i) = r.simulated - r.measured;
+    }
     c += dv * dv.transpose();
     return delta.dot(c.ldlt().solve(delta));
   };
   int n = 0;
-  STALK_CHECK_REL(chi_square(rows, false, n), direct({0.9, -1.5, 0.4, 3.0}, 4), 1e-12);
+  STALK_CHECK_REL(chi_square(rows, false, n), direct(0, 4), 1e-12);
   CHECK(n == 4);
+  STALK_CHECK_REL(chi_square(rows, true, n), direct(4, 2), 1e-12);  // a block of its own
+  CHECK(n == 2);
   // The table's SE is C's diagonal; W whitens it: W R Wᵀ = I, R = C in the table's SE units.
   const std::vector<int> which = scored_rows(rows, false);
   Eigen::MatrixXd corr(4, 4);
@@ -253,8 +259,9 @@ TEST_CASE("joint resolution shifts enter every χ² as a rank-one covariance", "
   // A gap along the shifts, Δ = α d, is discounted to α² |h|²/(1 + |h|²), h = d/SE⁰; one
   // orthogonal to h in SE⁰ units keeps its whole Σ z⁰².
   double hh = 0;
+  Eigen::VectorXd h(4);
   for (int i = 0; i < 4; ++i)
-    hh += shift[i] * shift[i] / (sd[i] * sd[i] / 4);
+    h(i) = shift[i] / (sd[i] / 2), hh += h(i) * h(i);
   const double alpha = 2.5;
   for (std::size_t r = 0; r < 4; ++r)
     rows[r].simulated = rows[r].measured + alpha * shift[r];
@@ -262,22 +269,29 @@ TEST_CASE("joint resolution shifts enter every χ² as a rank-one covariance", "
   STALK_CHECK_REL(chi_square(rows, false, n), alpha * alpha * hh / (1 + hh), 1e-12);
   STALK_CHECK_REL(chi_square_t(rows, false), alpha * alpha * hh / (1 + hh), 1e-12);  // ν = ∞
   // z⁰ = (h₁, −h₀, 3, 0) is orthogonal to h = (h₀, h₁, 0, h₃): row 2 has no shift.
-  const double h0 = shift[0] / (sd[0] / 2), h1 = shift[1] / (sd[1] / 2);
-  const double z0[] = {h1, -h0, 3.0, 0.0};
+  const double z0[] = {h(1), -h(0), 3.0, 0.0};
   for (std::size_t r = 0; r < 4; ++r)
     rows[r].simulated = rows[r].measured + z0[r] * sd[r] / 2;
   score_rows(rows);
-  STALK_CHECK_REL(chi_square(rows, false, n), h1 * h1 + h0 * h0 + 9.0, 1e-12);
-  // The held-out rows form their own block: one row, χ² = Δ²/(SE⁰² + d²).
-  STALK_CHECK_REL(chi_square(rows, true, n), 4.0 / (0.25 + 0.49), 1e-12);
-  CHECK(n == 1);
-  // Replicate SDs (n = 4, ν⁰ = 3): χ²_t whitens the normal scores of z⁰; without shifts it is
-  // Σ q² of the rows' own z and ν, as with independent shifts, whose χ² is Σ z².
+  STALK_CHECK_REL(chi_square(rows, false, n), h(1) * h(1) + h(0) * h(0) + 9.0, 1e-12);
+  // Replicate SDs (n = 4, ν⁰ = 3): χ²_t scores each whitened component for ν⁰,
+  // w = (I − c ĥ ĥᵀ) z⁰ with c = 1 − 1/√(1 + |h|²), formed here by hand.
+  for (std::size_t r = 0; r < 4; ++r)
+    rows[r].simulated = rows[r].measured + gap[r];
   for (GapRow& r : rows)
     r.sd_assumed = false;
   score_rows(rows);
-  const double joint_t = chi_square_t(rows, false);
-  CHECK(joint_t < chi_square(rows, false, n));  // t's tails: |q| < |z| at ν = 3
+  Eigen::VectorXd zr(4);
+  for (int i = 0; i < 4; ++i)
+    zr(i) = gap[i] / (sd[i] / 2);
+  const double c = 1 - 1 / std::sqrt(1 + hh);
+  const Eigen::VectorXd wz = zr - c * h * (h.dot(zr) / hh);
+  STALK_CHECK_REL(wz.squaredNorm(), direct(0, 4), 1e-12);
+  double expected_t = 0;
+  for (int i = 0; i < 4; ++i)
+    expected_t += normal_score(wz(i), 3.0) * normal_score(wz(i), 3.0);
+  STALK_CHECK_REL(chi_square_t(rows, false), expected_t, 1e-12);
+  // Independent shifts: χ² = Σ z², χ²_t = Σ q² of the rows' own z and ν (with s_d), W = I.
   for (GapRow& r : rows)
     r.resolution_joint = false;
   score_rows(rows);
@@ -286,16 +300,61 @@ TEST_CASE("joint resolution shifts enter every χ² as a rank-one covariance", "
     sum_z += rows[r].z * rows[r].z;
     sum_q += normal_score(rows[r].z, rows[r].dof) * normal_score(rows[r].z, rows[r].dof);
   }
+  CHECK(rows[0].dof > 3.0);  // s_d known: Welch's ν above the replicates' 3
   STALK_CHECK_REL(chi_square(rows, false, n), sum_z, 1e-12);
   STALK_CHECK_REL(chi_square_t(rows, false), sum_q, 1e-12);
   CHECK(whitening(rows, which).isIdentity(0.0));
+  // A row with a joint shift but an SD of 0 stays out of h: an independent row of SE |d|.
   for (GapRow& r : rows)
-    r.resolution_shift = 0.0, r.resolution_joint = true;
+    r.resolution_joint = true;
+  rows[0].measured_sd = 0.0;
   score_rows(rows);
-  sum_q = 0;
-  for (std::size_t r = 0; r < 4; ++r)
-    sum_q += normal_score(rows[r].z, 3.0) * normal_score(rows[r].z, 3.0);
-  STALK_CHECK_REL(chi_square_t(rows, false), sum_q, 1e-12);
+  STALK_CHECK_REL(rows[0].se, 0.3, 1e-12);
+  Eigen::VectorXd rest(3), rest_shift(3);
+  double rest_chi2 = 0;
+  {
+    Eigen::MatrixXd cr = Eigen::MatrixXd::Zero(3, 3);
+    for (int i = 1; i < 4; ++i)
+      cr(i - 1, i - 1) = sd[i] * sd[i] / 4, rest_shift(i - 1) = shift[i], rest(i - 1) = gap[i];
+    cr += rest_shift * rest_shift.transpose();
+    rest_chi2 = rest.dot(cr.ldlt().solve(rest));
+  }
+  STALK_CHECK_REL(chi_square(rows, false, n), 0.81 / 0.09 + rest_chi2, 1e-12);
+}
+
+TEST_CASE("χ²_t with joint resolution shifts rejects a right model at about α", "[diagnose]") {
+  // Ten rows, each the mean of four replicates x ~ N(0, 1) (SD estimated), the model off by
+  // d a with a ~ N(0, 1): the covariance C of the rank-one form. χ²_t against χ²_10 at 0.05
+  // must reject about 5 % of the draws, whether the shifts are small or many SEs.
+  std::mt19937_64 rng(20261214);
+  std::normal_distribution<double> normal;
+  const double critical = 18.307038053275146;  // χ²_10 at 0.95
+  for (const double scale : {1.0, 10.0}) {
+    std::vector<GapRow> rows(10);
+    int rejected = 0;
+    const int draws = 4000;
+    for (int k = 0; k < draws; ++k) {
+      const double a = normal(rng);
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        GapRow& r = rows[i];
+        double sum = 0, sum2 = 0;
+        for (int j = 0; j < 4; ++j) {
+          const double x = normal(rng);
+          sum += x, sum2 += x * x;
+        }
+        r.n = 4, r.measured = sum / 4;
+        r.measured_sd = std::sqrt((sum2 - sum * sum / 4) / 3);
+        const double d = scale * 0.5 * (i % 2 ? 1.0 : -1.0) * (0.5 + 0.1 * static_cast<double>(i));
+        r.resolution_shift = d, r.resolution_joint = true, r.simulated = d * a;
+      }
+      score_rows(rows);
+      if (chi_square_t(rows, false) > critical) ++rejected;
+    }
+    const double rate = static_cast<double>(rejected) / draws;
+    INFO("shifts " << scale << " replicate SEs: rejected " << rate);
+    CHECK(rate > 0.035);
+    CHECK(rate < 0.065);
+  }
 }
 
 TEST_CASE("the normal score of a t statistic", "[diagnose]") {
