@@ -240,10 +240,7 @@ Eigen::VectorXd standardised_change(const std::vector<GapRow>& rows, const std::
 }
 
 std::vector<int> fitted_rows(const std::vector<GapRow>& rows) {
-  std::vector<int> which;
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    if (!rows[i].held_out && std::isfinite(rows[i].z)) which.push_back(static_cast<int>(i));
-  return which;
+  return scored_rows(rows, false);
 }
 
 Eigen::VectorXd standardised_residual(const std::vector<GapRow>& rows,
