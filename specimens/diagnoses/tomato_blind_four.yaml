@@ -36,6 +36,8 @@ effects: [bast_core_stiffness, bast_core_strength, weak_interface, node_at_load,
 # size (and of the wall it sets, 2 r per ring) moves the bending and radial rows by more than the
 # bond parameters take up: each row's SE gains that unabsorbed change of the base model run
 # with its particles × 1.1 (theory §23.2). The blind truths' particles are 1.1 mm: the best case.
+# The change is one direction across the rows (resolution_covariance: rank_one, the default):
+# every χ² discounts the gap along it and keeps the evidence across it.
 resolution: 1.1
 confirm_effects: 1
 iterations: 1
