@@ -91,7 +91,9 @@ Eigen::MatrixXd whitening(const std::vector<GapRow>& rows, const std::vector<int
   }
   const double hh = h.squaredNorm();
   Eigen::MatrixXd w = Eigen::MatrixXd::Identity(n, n);
-  if (hh > 0) w -= (1.0 - 1.0 / std::sqrt(1.0 + hh)) / hh * h * h.transpose();
+  // c/|h|² = (1 − 1/√(1 + |h|²))/|h|², written without the cancellation at small |h|.
+  const double root = std::sqrt(1.0 + hh);
+  if (hh > 0) w -= 1.0 / (root * (1.0 + root)) * h * h.transpose();
   return w * scale.asDiagonal();
 }
 
