@@ -56,11 +56,11 @@ Variances variances(const GapRow& r) {
           r.n_simulated > 1 ? r.n_simulated - 1.0 : kInf};
 }
 
-/// SE⁰, the SE without s_d, of a row whose shift is joint and leaves some SE (else 0).
+/// SE⁰, the SE without s_d (the replicates' alone), of a row whose shift is joint (else 0).
 double joint_se(const GapRow& r) {
   if (!r.resolution_joint || r.resolution_shift == 0.0) return 0.0;
-  const double left = r.se * r.se - r.resolution_shift * r.resolution_shift;
-  return left > 1e-24 * r.se * r.se ? std::sqrt(left) : 0.0;
+  const Variances v = variances(r);
+  return std::sqrt(v.measured + v.simulated);
 }
 
 }  // namespace
@@ -131,25 +131,30 @@ std::vector<int> scored_rows(const std::vector<GapRow>& rows, bool held_out) {
   return which;
 }
 
+namespace {
+
+/// W z over the rows `which`.
+Eigen::VectorXd whitened_z(const std::vector<GapRow>& rows, const std::vector<int>& which) {
+  Eigen::VectorXd z(static_cast<Eigen::Index>(which.size()));
+  for (std::size_t i = 0; i < which.size(); ++i)
+    z(static_cast<Eigen::Index>(i)) = rows[static_cast<std::size_t>(which[i])].z;
+  return whitening(rows, which) * z;
+}
+
+}  // namespace
+
 double chi_square(const std::vector<GapRow>& rows, bool held_out, int& n) {
   const std::vector<int> which = scored_rows(rows, held_out);
   n = static_cast<int>(which.size());
-  Eigen::VectorXd z(n);
-  for (int i = 0; i < n; ++i)
-    z(i) = rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])].z;
-  return (whitening(rows, which) * z).squaredNorm();
+  return whitened_z(rows, which).squaredNorm();
 }
 
 double chi_square_t(const std::vector<GapRow>& rows, bool held_out) {
   const std::vector<int> which = scored_rows(rows, held_out);
-  const auto n = static_cast<Eigen::Index>(which.size());
-  Eigen::VectorXd z(n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    z(i) = rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])].z;
   // Whitened first, then each component scored for its row's ν without s_d.
-  const Eigen::VectorXd w = whitening(rows, which) * z;
+  const Eigen::VectorXd w = whitened_z(rows, which);
   double sum = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for (Eigen::Index i = 0; i < w.size(); ++i) {
     const GapRow& r = rows[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])];
     double dof = r.dof;
     if (joint_se(r) > 0) {
