@@ -66,22 +66,28 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
   const auto n_v = static_cast<Eigen::Index>(columns.size());
   const Eigen::Index effect_column = info != nullptr ? n_v - 1 : -1;
 
-  // The base model stands until a point run beats it (best_iteration −1: none did).
-  ModelGap best = base;
+  // The start (the base model, or the recalibrated one with the effect at 0) stands until a
+  // point run beats it (best_iteration −1: none did).
+  const ModelGap& origin = start.from != nullptr ? *start.from : base;
+  ModelGap best = origin;
   best.label = start.label, best.effect = start.effect, best.strength = 0.0;
   best.parameters = start.parameters, best.best_iteration = -1;
-  best.parameters_log = Eigen::VectorXd::Zero(n_p);
+  best.start = start.from != nullptr ? origin.label : "base";
+  best.chi2_history.clear();
+  if (best.parameters_log.size() != n_p) best.parameters_log = Eigen::VectorXd::Zero(n_p);
   finish_gap(best, &base);
-  Eigen::VectorXd best_x = Eigen::VectorXd::Zero(n_p);
+  Eigen::VectorXd best_x = best.parameters_log;
   double best_s = 0.0;
   RunPoint best_point;
 
-  // The base model's linear model is §23.3's, from the signatures.
+  // The start's linear model: §23.3's at the base, from the signatures.
   Linearisation lin;
   lin.r = start.residual;
-  if (static_cast<std::size_t>(lin.r.size()) != fitted_rows(base.rows).size() ||
-      start.jacobian.rows() != lin.r.size())
-    throw std::logic_error("recalibrate: the linear model's rows are not the base model's");
+  if (static_cast<std::size_t>(lin.r.size()) != fitted_rows(origin.rows).size() ||
+      origin.n != base.n || start.jacobian.rows() != lin.r.size() || start.jacobian.cols() != n_p)
+    throw std::logic_error("recalibrate: the linear model's rows are not the start's");
+  // The latest sensitivities per ln p, whitened (ModelGap::jacobian).
+  Eigen::MatrixXd jacobian = start.jacobian;
   lin.a = Eigen::MatrixXd::Zero(lin.r.size(), n_v);
   const bool has_signature = start.signature.size() == lin.r.size() && start.signature.allFinite();
   for (Eigen::Index k = 0; k < n_v; ++k)
@@ -147,7 +153,7 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
                retry > 0 ? fmt::format("{} (step {}, radius cut {}×)", start.label, step, retry)
                          : fmt::format("{} (step {})", start.label, step));
     ModelGap g;
-    g.label = start.label, g.effect = start.effect, g.strength = s;
+    g.label = start.label, g.effect = start.effect, g.strength = s, g.start = best.start;
     g.parameters = start.parameters;
     g.overrides = overrides;
     g.parameters_log = x;
@@ -226,10 +232,14 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
       for (Eigen::Index i = 0; i < col.size(); ++i)
         if (!std::isfinite(col(i))) col(i) = 0.0;
       lin.a.col(k) = white * col * scale[static_cast<std::size_t>(k)];
+      if (k != effect_column)
+        jacobian.col(columns[static_cast<std::size_t>(k)]) =
+            lin.a.col(k) / scale[static_cast<std::size_t>(k)];
     }
     ++step;
   }
   best.chi2_history = history;
+  best.jacobian = jacobian;
   return best;
 }
 

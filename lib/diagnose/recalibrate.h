@@ -17,8 +17,10 @@
 //   - a point that does not is not stepped from: Δ falls to |δ|/4 and the step is solved
 //     again from the best point's linear model (step<k>_retry<r>), up to 3 times.
 // With no estimate of the effect's strength (its signature did not apply), the first step
-// puts s at the effect's reference. The result is the best point run, or the base model
-// itself (best_iteration −1) when none beat it.
+// puts s at the effect's reference. The steps start from `from` (the recalibrated model, the
+// effect at s = 0: the same model, nested) or from the base model. The result is the best
+// point run, or the start itself (best_iteration −1) when none beat it, so an effect model
+// never ends above the model it started from.
 #pragma once
 
 #include <filesystem>
@@ -38,8 +40,13 @@ struct RecalibrationStart {
   double strength = 0.0;
   std::vector<bool> active;  ///< per absorbed parameter: moves
   int parameters = 0;        ///< k of AICc and BIC: the rank ρ of the base sensitivities (+ 1)
-  /// §23.3's linear model at the base, over its attribution rows: J (per ln p of every
-  /// absorbed parameter), r, and the effect's S_e (per unit s; empty: none or no estimate).
+  /// The point the steps start from, with the effect at 0 (nullptr: the base model); it must
+  /// outlive the call.
+  const ModelGap* from = nullptr;
+  /// The linear model at that point over the calibration rows, whitened by its rows: J (per
+  /// ln p of every absorbed parameter), r, and the effect's S_e (per unit s; empty: none or no
+  /// estimate). At the base §23.3's; from a recalibrated model its r, its latest J and §23.3's
+  /// S_e.
   Eigen::MatrixXd jacobian;
   Eigen::VectorXd residual, signature;
 };

@@ -75,6 +75,7 @@ nlohmann::json model_json(const ModelGap& g) {
           {"bic", num(g.bic)},
           {"closure", num(g.closure)},
           {"closure_held_out", num(g.closure_held_out)},
+          {"start", g.start},
           {"chi2_history", g.chi2_history},
           {"best_iteration", g.best_iteration},
           {"rows", rows}};
@@ -402,9 +403,9 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
         g == &res.base || !g->n_held_out ? "" : pct(g->closure_held_out));
   for (const ModelGap& g : res.confirmed) {
     md += fmt::format(
-        "\n### {}\n\nχ² at each point run, the retries of a step included: {:.2f} (the best: "
-        "step {}; −1: none beat the base model){}.\n\n",
-        g.label, fmt::join(g.chi2_history, ", "), g.best_iteration,
+        "\n### {}\n\nFrom the {} model. χ² at each point run, the retries of a step included: "
+        "{:.2f} (the best: step {}; −1: none beat the model it started from){}.\n\n",
+        g.label, g.start, fmt::join(g.chi2_history, ", "), g.best_iteration,
         g.effect >= 0 ? fmt::format("; strength {:.4g}", g.strength) : "");
     for (std::size_t c = 0; c < g.overrides.size(); ++c)
       md += fmt::format("- {}: `{}`\n", d.cases[c].data, fmt::join(g.overrides[c], "`, `"));

@@ -35,14 +35,31 @@ RecalibrationStart start_at_base(const Diagnosis& d, const DiagnosisResult& res,
   return st;
 }
 
+/// Effect e's recalibration from the recalibrated model `recal` (the effect at 0, §23.5): r
+/// there, whitened by its rows, its latest J, and §23.3's S_e. Where recalibration kept the base
+/// model the start is the base's own.
+RecalibrationStart start_at_recalibrated(const Diagnosis& d, const DiagnosisResult& res, int e,
+                                         const ModelGap& recal) {
+  RecalibrationStart st = start_at_base(d, res, e);
+  if (recal.best_iteration < 0) return st;
+  const std::vector<int> which = fitted_rows(recal.rows);
+  st.from = &recal;
+  st.residual = whitening(recal.rows, which) * standardised_residual(recal.rows, which);
+  st.jacobian = recal.jacobian;
+  return st;
+}
+
 }  // namespace
 
 ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
                           const DiagnosisResult& res, int e, const std::filesystem::path& folder,
                           const DiagnosisControl& control) {
+  if (res.confirmed.empty())
+    throw std::logic_error("recalibrate_with: the diagnosis has no recalibrated model");
   Evaluator ev(d, library);
   ev.set_resolution(res.resolution_shift);
-  return recalibrate(ev, start_at_base(d, res, e), res.base, folder, control);
+  return recalibrate(ev, start_at_recalibrated(d, res, e, res.confirmed.front()), res.base, folder,
+                     control);
 }
 
 DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& library,
@@ -217,19 +234,21 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   const double largest = jac.size() > 0 ? jac.colwise().norm().maxCoeff() : 0.0;
   for (int j = 0; j < n_absorb; ++j)
     res.active[static_cast<std::size_t>(j)] = jac.col(j).norm() > 1e-9 * largest && largest > 0;
-  std::vector<RecalibrationStart> starts;
-  starts.push_back(start_at_base(d, res, -1));
-  int added = 0;
+  // The recalibrated model first, from the base; each effect model from it, the effect at 0,
+  // so that it never ends above it (the nested model's own optimum).
+  std::vector<int> tried;
   for (const int e : res.attribution.ranking) {
-    if (added >= d.confirm_effects) break;
-    const EffectScore& s = res.attribution.scores[static_cast<std::size_t>(e)];
-    if (!(s.delta_chi2 > 0)) break;
-    ++added;
-    starts.push_back(start_at_base(d, res, e));
+    if (static_cast<int>(tried.size()) >= d.confirm_effects) break;
+    if (!(res.attribution.scores[static_cast<std::size_t>(e)].delta_chi2 > 0)) break;
+    tried.push_back(e);
   }
-  for (std::size_t m = 0; m < starts.size(); ++m)
-    res.confirmed.push_back(recalibrate(ev, starts[m], res.base,
-                                        out / "recalibrate" / fmt::format("model{}", m), control));
+  res.confirmed.reserve(1 + tried.size());
+  res.confirmed.push_back(recalibrate(ev, start_at_base(d, res, -1), res.base,
+                                      out / "recalibrate" / "model0", control));
+  for (std::size_t m = 0; m < tried.size(); ++m)
+    res.confirmed.push_back(
+        recalibrate(ev, start_at_recalibrated(d, res, tried[m], res.confirmed.front()), res.base,
+                    out / "recalibrate" / fmt::format("model{}", m + 1), control));
   // The verdict on the models run: the recalibrated model against the noise, then the best
   // effect model against it by the likelihood ratio (Bonferroni over the effects that apply).
   {

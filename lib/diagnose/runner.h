@@ -5,9 +5,11 @@
 //                (and replicate): computed once per
 //                base model, reused by any diagnosis that names the same folder (resume).
 //   recalibrate/ the model recalibrated, and with each top effect added, by trust-region
-//                Gauss–Newton (recalibrate.h): a first step from the signatures, `iterations`
-//                further steps from the sensitivities computed again at the best point; the
-//                gap after is the simulated one of the best point, not a prediction.
+//                Gauss–Newton (recalibrate.h): the recalibrated model from the base with the
+//                signatures' linear model, each effect model from the recalibrated one (the
+//                effect at 0), then `iterations` further steps from the sensitivities computed
+//                again at the best point; the gap after is the simulated one of the best point,
+//                not a prediction.
 #pragma once
 
 #include <atomic>
@@ -42,7 +44,12 @@ struct ModelGap {
   Eigen::VectorXd parameters_log;    ///< δ ln p of the absorbed parameters (empty: base)
   std::vector<double> chi2_history;  ///< χ² of the calibration rows at each point run, in order
                                      ///< (a step's retries included)
-  int best_iteration = 0;            ///< the step whose point is kept (−1: the base model)
+  std::string start = "base";        ///< the model the steps started from: base, recalibrated
+  int best_iteration = 0;            ///< the step whose point is kept (−1: the start itself)
+  /// The whitened sensitivities per ln p of every absorbed parameter over the calibration rows,
+  /// the latest run at the best point or at an earlier one (§23.3's J where none was run): the
+  /// linear model an effect model recalibrated from this one starts with.
+  Eigen::MatrixXd jacobian;
 };
 
 struct DiagnosisResult {
@@ -82,8 +89,9 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
                               const std::filesystem::path& out, const DiagnosisControl& control);
 
 /// Effect e (index in Diagnosis::effects) added to the model and recalibrated as stage 3 does,
-/// from the linear step with e at its estimated strength (at its reference strength where the
-/// attribution found it absorbed), into `folder`: what a user told the effect would run.
+/// from the recalibrated model (res.confirmed.front()) with e's signature (e first at its
+/// reference strength where the attribution found it absorbed), into `folder`: what a user
+/// told the effect would run.
 ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
                           const DiagnosisResult& res, int e, const std::filesystem::path& folder,
                           const DiagnosisControl& control);

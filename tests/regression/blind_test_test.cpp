@@ -3,8 +3,9 @@
 // 2 replicate SDs, taper outside the library, one null; truth particles of 1.1 mm against the
 // diagnosis' 1.0 mm). The labels must be sealed before the diagnoses and hold, no dataset may
 // name its truth, the base model's calibration to the null specimens must remove most of the
-// particle-size gap, the null dataset must not be pinned on an effect, and the compliance
-// dataset must rank and name fixture_compliance. The full blind test is a benchmark
+// particle-size gap, the null dataset must not be pinned on an effect, the compliance
+// dataset must rank and name fixture_compliance, and no effect model may end above the
+// recalibrated model it starts from. The full blind test is a benchmark
 // (docs/validation.md).
 #include <cstdlib>
 #include <fstream>
@@ -80,6 +81,27 @@ TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and th
   }
   CHECK(nulls == 1);
   CHECK(compliance == 1);
+
+  // Each effect model starts at the recalibrated model with the effect at 0 (theory §23.5), so
+  // it never ends above it; one that no step improved keeps that point and its overrides.
+  for (const nlohmann::json& d : score["datasets"]) {
+    const std::string id = d["id"];
+    const nlohmann::json j = read_json(run / "diagnoses" / id / "diagnosis.json");
+    const nlohmann::json& models = j["how_far"];
+    REQUIRE(models.size() >= 1);
+    const nlohmann::json& recal = models[0];
+    CHECK(recal["start"] == "base");
+    for (std::size_t m = 1; m < models.size(); ++m) {
+      INFO(id << ": " << models[m]["label"] << " χ² " << models[m]["chi2"] << " against "
+              << recal["chi2"] << ", best step " << models[m]["best_iteration"]);
+      CHECK(models[m]["start"] == (recal["best_iteration"] < 0 ? "base" : "recalibrated"));
+      CHECK(models[m]["chi2"].get<double>() <= recal["chi2"].get<double>());
+      if (models[m]["best_iteration"] < 0) {
+        CHECK(models[m]["chi2"].get<double>() == recal["chi2"].get<double>());
+        CHECK(models[m]["overrides"] == recal["overrides"]);
+      }
+    }
+  }
   CHECK(score["score"]["null_false_positive"]["hits"] == 0);
 }
 

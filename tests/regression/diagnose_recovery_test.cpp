@@ -146,6 +146,9 @@ TEST_CASE("a diagnosis names the fixture compliance its data were made with", "[
   REQUIRE(models.size() == 2);
   INFO("chi2 recalibrated " << models[0]["chi2"] << ", with the effect " << models[1]["chi2"]);
   CHECK(models[1]["chi2"].get<double>() < models[0]["chi2"].get<double>());
+  // The effect model steps on from the recalibrated one (theory §23.5).
+  CHECK(models[0]["start"] == "base");
+  CHECK(models[1]["start"] == "recalibrated");
   const double recalibrated = models[1]["strength"].get<double>();
   INFO("recalibrated compliance " << recalibrated << " um/N");
   CHECK(std::abs(recalibrated - 3.0) < 0.15 * 3.0);
