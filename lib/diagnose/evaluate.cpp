@@ -255,8 +255,8 @@ Eigen::VectorXd standardised_residual(const std::vector<GapRow>& rows,
 
 std::vector<std::vector<double>> resolution_shift(
     const Diagnosis& d, const std::vector<GapRow>& rows, const std::vector<int>& which,
-    const Eigen::MatrixXd& jac, const PointValues& base, const PointValues& scaled,
-    std::vector<std::string>& notes) {
+    const Eigen::MatrixXd& jac, const std::vector<int>& held, const Eigen::MatrixXd& jac_held,
+    const PointValues& base, const PointValues& scaled, std::vector<std::string>& notes) {
   const std::vector<std::size_t> q = quantity_indices(rows, static_cast<int>(base.size()));
   std::vector<double> change(rows.size());  // y(k r) − y(r), NaN without a value
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -278,9 +278,22 @@ std::vector<std::vector<double>> resolution_shift(
   Eigen::VectorXd fitted(static_cast<Eigen::Index>(kept.size()));
   for (std::size_t k = 0; k < kept.size(); ++k)
     fitted(static_cast<Eigen::Index>(k)) = change[row_of(k)] / rows[row_of(k)].se;
-  const Eigen::VectorXd left = unabsorbed(fitted, jac(kept, Eigen::all), 1.0 / kParameterHalfRange);
+  const Eigen::MatrixXd fitted_jac = jac(kept, Eigen::all);
+  const Eigen::VectorXd left = unabsorbed(fitted, fitted_jac, 1.0 / kParameterHalfRange);
   for (std::size_t k = 0; k < kept.size(); ++k)
     change[row_of(k)] = left(static_cast<Eigen::Index>(k)) * rows[row_of(k)].se;
+  // The held-out rows: their change less J_held δ, δ the parameters' change that takes up the
+  // fitted rows' (J δ = their change less `left`).
+  if (!held.empty() && fitted_jac.cols() > 0 && !kept.empty()) {
+    int rank = 0;
+    const Eigen::VectorXd delta =
+        pseudo_inverse(fitted_jac, rank, nullptr, 1.0 / kParameterHalfRange) * fitted;
+    for (std::size_t i = 0; i < held.size(); ++i) {
+      const auto r = static_cast<std::size_t>(held[i]);
+      if (std::isfinite(change[r]) && std::isfinite(rows[r].se) && rank > 0)
+        change[r] -= rows[r].se * jac_held.row(static_cast<Eigen::Index>(i)).dot(delta);
+    }
+  }
   std::vector<std::vector<double>> shift(base.size());
   for (std::size_t r = 0; r < rows.size(); ++r) {
     std::vector<double>& in_case = shift[static_cast<std::size_t>(rows[r].load_case)];

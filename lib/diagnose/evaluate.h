@@ -112,13 +112,15 @@ std::vector<std::size_t> quantity_indices(const std::vector<GapRow>& rows, int n
 /// quantity: of the change from `base` to `scaled` (the model with its particles × k) over the
 /// fitted rows `which`, standardised by their SEs without it, what the columns of `jac` (the
 /// absorbed parameters' sensitivities over `which`, same units) cannot take up within the rank
-/// rule of the attribution (σ ≥ 1/ln 3), back in the row's units and with its sign; the whole
-/// change y(k r) − y(r) in a row outside `which` (held out, or without an SD). A row without a
-/// value in either point takes no part in the projection and gets 0 (with a note when it has
-/// an SD).
+/// rule of the attribution (σ ≥ 1/ln 3), back in the row's units and with its sign. A row of
+/// `held` (the held-out rows with an SD; `jac_held` their sensitivities) keeps its change less
+/// what the parameter change δ = J⁺ (the fitted rows' change) that takes it up moves the row
+/// by: the change left once the calibration rows are recalibrated. Any other row (without an
+/// SD) keeps the whole change y(k r) − y(r). A row without a value in either point takes no
+/// part in the projection and gets 0 (with a note when it has an SD).
 std::vector<std::vector<double>> resolution_shift(
     const Diagnosis& d, const std::vector<GapRow>& rows, const std::vector<int>& which,
-    const Eigen::MatrixXd& jac, const PointValues& base, const PointValues& scaled,
-    std::vector<std::string>& notes);
+    const Eigen::MatrixXd& jac, const std::vector<int>& held, const Eigen::MatrixXd& jac_held,
+    const PointValues& base, const PointValues& scaled, std::vector<std::string>& notes);
 
 }  // namespace stalk::diagnose

@@ -166,9 +166,10 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
     require_usable(resolution_point,
                    fmt::format("the resolution run (particles × {:g})", d.resolution));
     const std::vector<GapRow> plain = ev.rows(base_values);
-    const std::vector<int> which = fitted_rows(plain);
+    const std::vector<int> which = fitted_rows(plain), held = scored_rows(plain, true);
     res.resolution_shift =
-        resolution_shift(d, plain, which, absorbed_jacobian(plain, which, nullptr), base_values,
+        resolution_shift(d, plain, which, absorbed_jacobian(plain, which, nullptr), held,
+                         absorbed_jacobian(plain, held, nullptr), base_values,
                          ev.values(sig, sig_records, sig_folder, resolution_point, 0.0), res.notes);
     ev.set_resolution(res.resolution_shift);
   }

@@ -160,8 +160,9 @@ TEST_CASE("z, closure and the information criteria", "[diagnose]") {
 TEST_CASE("the resolution shift is the change recalibration cannot take up", "[diagnose]") {
   // Three fitted rows of case 0 (SE 0.5, 2, 4) and two held-out rows of case 1. The particles
   // × k change the fitted rows by (1, 0, 4), (2, 0, 1) in SEs; J's one column (1, 1, 0) takes
-  // up (1, 1, 0) of it, leaving (1, −1, 1): d = (0.5, −2, 4), with its signs. A held-out row
-  // keeps its whole change (−3); a row without a value in the scaled run gets 0 and a note.
+  // up (1, 1, 0) of it with δ = 1, leaving (1, −1, 1): d = (0.5, −2, 4), with its signs. A
+  // held-out row keeps its change less what δ moves it by: −3 − 2·1 = −5 for J_held = 2 (the
+  // whole −3 without a held-out J); a row without a value in the scaled run gets 0 and a note.
   std::vector<GapRow> rows(5);
   const double se[] = {0.5, 2.0, 4.0, 1.0, 1.0};
   const double base[] = {10, 20, 30, 40, 50}, scaled[] = {11, 20, 34, 37, std::nan("")};
@@ -175,42 +176,57 @@ TEST_CASE("the resolution shift is the change recalibration cannot take up", "[d
   }
   diagnose::Diagnosis d;
   d.resolution = 1.1;
-  Eigen::MatrixXd jac(3, 1);
+  Eigen::MatrixXd jac(3, 1), jac_held(2, 1);
   jac << 1, 1, 0;
+  jac_held << 2, 1;
+  const std::vector<int> held{3, 4};
   std::vector<std::string> notes;
-  const auto sd = diagnose::resolution_shift(d, rows, {0, 1, 2}, jac, v0, v1, notes);
+  const auto sd =
+      diagnose::resolution_shift(d, rows, {0, 1, 2}, jac, held, jac_held, v0, v1, notes);
   REQUIRE(sd.size() == 2);
   REQUIRE(sd[0].size() == 3);
   REQUIRE(sd[1].size() == 2);
   STALK_CHECK_REL(sd[0][0], 0.5, 1e-12);
   STALK_CHECK_REL(sd[0][1], -2.0, 1e-12);
   STALK_CHECK_REL(sd[0][2], 4.0, 1e-12);
-  STALK_CHECK_REL(sd[1][0], -3.0, 1e-12);
+  STALK_CHECK_REL(sd[1][0], -5.0, 1e-12);
   CHECK(sd[1][1] == 0.0);
   REQUIRE(notes.size() == 1);
   CHECK(notes[0].find("q4 in c1 has no value") != std::string::npos);
-  // Without a column to absorb it, the fitted rows keep their whole change.
+  // Without the held-out rows listed, they keep their whole change.
   notes.clear();
-  const auto whole =
-      diagnose::resolution_shift(d, rows, {0, 1, 2}, Eigen::MatrixXd(3, 0), v0, v1, notes);
+  const auto apart =
+      diagnose::resolution_shift(d, rows, {0, 1, 2}, jac, {}, Eigen::MatrixXd(0, 1), v0, v1, notes);
+  STALK_CHECK_REL(apart[1][0], -3.0, 1e-12);
+  STALK_CHECK_REL(apart[0][1], -2.0, 1e-12);
+  // Without a column to absorb it, every row keeps its whole change.
+  notes.clear();
+  const auto whole = diagnose::resolution_shift(d, rows, {0, 1, 2}, Eigen::MatrixXd(3, 0), held,
+                                                Eigen::MatrixXd(2, 0), v0, v1, notes);
   STALK_CHECK_REL(whole[0][0], 1.0, 1e-12);
   CHECK(whole[0][1] == 0.0);
   STALK_CHECK_REL(whole[0][2], 4.0, 1e-12);
+  STALK_CHECK_REL(whole[1][0], -3.0, 1e-12);
   // A column below the attribution's floor (σ ln 3 < 1: bounded recalibration cannot follow
-  // it) takes nothing up.
+  // it) takes nothing up, in the fitted rows or the held-out ones.
   Eigen::MatrixXd weak(3, 1);
   weak << 0.5, 0, 0;
-  const auto floor = diagnose::resolution_shift(d, rows, {0, 1, 2}, weak, v0, v1, notes);
+  const auto floor =
+      diagnose::resolution_shift(d, rows, {0, 1, 2}, weak, held, jac_held, v0, v1, notes);
   STALK_CHECK_REL(floor[0][0], 1.0, 1e-12);
   STALK_CHECK_REL(floor[0][2], 4.0, 1e-12);
+  STALK_CHECK_REL(floor[1][0], -3.0, 1e-12);
   // A fitted row without a value takes no part: the other two are projected alone, on J's
-  // rows there, (2, 1) off (1, 0) leaving (0, 1); the row itself gets 0 and a note.
+  // rows there, (2, 1) off (1, 0) with δ = 2, leaving (0, 1), and the held-out row becomes
+  // −3 − 2·2 = −7; the row itself gets 0 and a note.
   notes.clear();
   v1[0][1] = {std::nan("")};
-  const auto missing = diagnose::resolution_shift(d, rows, {0, 1, 2}, jac, v0, v1, notes);
+  const auto missing =
+      diagnose::resolution_shift(d, rows, {0, 1, 2}, jac, held, jac_held, v0, v1, notes);
   CHECK(missing[0][0] == Approx(0.0).margin(1e-12));
   CHECK(missing[0][1] == 0.0);
   STALK_CHECK_REL(missing[0][2], 4.0, 1e-12);
+  STALK_CHECK_REL(missing[1][0], -7.0, 1e-12);
   REQUIRE(notes.size() == 2);
   CHECK(notes[0].find("q1 in c0 has no value") != std::string::npos);
 }
