@@ -257,6 +257,10 @@ std::vector<std::vector<double>> resolution_shift(
     const Diagnosis& d, const std::vector<GapRow>& rows, const std::vector<int>& which,
     const Eigen::MatrixXd& jac, const std::vector<int>& held, const Eigen::MatrixXd& jac_held,
     const PointValues& base, const PointValues& scaled, std::vector<std::string>& notes) {
+  if (jac_held.rows() != static_cast<Eigen::Index>(held.size()) ||
+      (!held.empty() && jac_held.cols() != jac.cols()) ||
+      jac.rows() != static_cast<Eigen::Index>(which.size()))
+    throw std::logic_error("resolution_shift: the sensitivities do not match the rows");
   const std::vector<std::size_t> q = quantity_indices(rows, static_cast<int>(base.size()));
   std::vector<double> change(rows.size());  // y(k r) − y(r), NaN without a value
   for (std::size_t r = 0; r < rows.size(); ++r) {

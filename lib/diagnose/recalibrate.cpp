@@ -80,14 +80,13 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
   double best_s = 0.0;
   RunPoint best_point;
 
-  // The start's linear model: §23.3's at the base, from the signatures.
+  // The start's linear model (RecalibrationStart): r, and A of J's active columns and S_e,
+  // scaled.
   Linearisation lin;
   lin.r = start.residual;
   if (static_cast<std::size_t>(lin.r.size()) != fitted_rows(origin.rows).size() ||
       origin.n != base.n || start.jacobian.rows() != lin.r.size() || start.jacobian.cols() != n_p)
     throw std::logic_error("recalibrate: the linear model's rows are not the start's");
-  // The latest sensitivities per ln p, whitened (ModelGap::jacobian).
-  Eigen::MatrixXd jacobian = start.jacobian;
   lin.a = Eigen::MatrixXd::Zero(lin.r.size(), n_v);
   const bool has_signature = start.signature.size() == lin.r.size() && start.signature.allFinite();
   for (Eigen::Index k = 0; k < n_v; ++k)
@@ -97,6 +96,8 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
     else if (has_signature)
       lin.a.col(k) = start.signature * scale[static_cast<std::size_t>(k)];
   const bool no_estimate = info != nullptr && !has_signature;
+  // The latest sensitivities run, per ln p, not whitened (ModelGap::jacobian).
+  Eigen::MatrixXd jacobian;
 
   // The point x_best + scale·δ, every ln p within ±ln 3 and s within its range.
   const auto point_of = [&](const Eigen::VectorXd& delta, Eigen::VectorXd& x, double& s) {
@@ -232,9 +233,9 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
       for (Eigen::Index i = 0; i < col.size(); ++i)
         if (!std::isfinite(col(i))) col(i) = 0.0;
       lin.a.col(k) = white * col * scale[static_cast<std::size_t>(k)];
-      if (k != effect_column)
-        jacobian.col(columns[static_cast<std::size_t>(k)]) =
-            lin.a.col(k) / scale[static_cast<std::size_t>(k)];
+      if (k == effect_column) continue;
+      if (jacobian.rows() != col.size()) jacobian = Eigen::MatrixXd::Zero(col.size(), n_p);
+      jacobian.col(columns[static_cast<std::size_t>(k)]) = col;
     }
     ++step;
   }

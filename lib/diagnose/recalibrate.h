@@ -3,8 +3,9 @@
 // the effect's strength s, in scaled coordinates (trust_region.h: 1 is half the permitted range,
 // ln 3 of ln p, (s_max − s_min)/2 of s).
 //
-// The linear model at the base is §23.3's (the signatures: J, S_e, r), and at each best point
-// r and A are whitened by that point's rows (gap.h). Each step solves
+// The linear model at the base is §23.3's (the signatures: J, S_e, r); at the recalibrated
+// model (an effect model's start) it is its r, its latest J and §23.3's S_e; r and A are
+// whitened by the rows of the point they are at (gap.h). Each step solves
 // min |r − A δ| within |δ| ≤ Δ on the singular values ≥ 1 (trust_region_step), keeps every
 // |ln p_j| ≤ ln 3 and s in its range (s at a bound is fixed there and the parameters solved
 // again), and runs the model there in every load case (step<k>):
@@ -19,8 +20,9 @@
 // With no estimate of the effect's strength (its signature did not apply), the first step
 // puts s at the effect's reference. The steps start from `from` (the recalibrated model, the
 // effect at s = 0: the same model, nested) or from the base model. The result is the best
-// point run, or the start itself (best_iteration −1) when none beat it, so an effect model
-// never ends above the model it started from.
+// point run, or the start itself (best_iteration −1) when none beat it, so a model never ends
+// above the model it started from in χ². An effect model is recalibrated from both starts
+// (runner.h), and the better kept.
 #pragma once
 
 #include <filesystem>
@@ -45,8 +47,8 @@ struct RecalibrationStart {
   const ModelGap* from = nullptr;
   /// The linear model at that point over the calibration rows, whitened by its rows: J (per
   /// ln p of every absorbed parameter), r, and the effect's S_e (per unit s; empty: none or no
-  /// estimate). At the base §23.3's; from a recalibrated model its r, its latest J and §23.3's
-  /// S_e.
+  /// estimate). At the base §23.3's; at a recalibrated model its r, its latest J (§23.3's
+  /// where it ran none) and §23.3's S_e.
   Eigen::MatrixXd jacobian;
   Eigen::VectorXd residual, signature;
 };

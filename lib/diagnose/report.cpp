@@ -57,6 +57,14 @@ nlohmann::json row_json(const GapRow& r) {
           {"flagged", r.flagged}};
 }
 
+nlohmann::json starts_json(const std::vector<StartRun>& starts) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const StartRun& r : starts)
+    out.push_back(
+        {{"start", r.start}, {"chi2", num(r.chi2)}, {"best_iteration", r.best_iteration}});
+  return out;
+}
+
 nlohmann::json model_json(const ModelGap& g) {
   nlohmann::json rows = nlohmann::json::array();
   for (const GapRow& r : g.rows)
@@ -76,6 +84,7 @@ nlohmann::json model_json(const ModelGap& g) {
           {"closure", num(g.closure)},
           {"closure_held_out", num(g.closure_held_out)},
           {"start", g.start},
+          {"starts", starts_json(g.starts)},
           {"chi2_history", g.chi2_history},
           {"best_iteration", g.best_iteration},
           {"rows", rows}};
@@ -381,8 +390,10 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
       "Each model recalibrated and run, not predicted: the base parameters alone, then with "
       "each top effect and its strength, by trust-region Gauss–Newton from the linear model of "
       "§2 ({} further steps, the sensitivities run again at each best point); the best point "
-      "run is kept. Closure = (χ²_base − χ²)/(χ²_base − n), the share of the gap above the "
-      "replicate-scatter floor. χ²_t sums the rows' normal scores (z for Student's t with the "
+      "run is kept. An effect model is recalibrated from the recalibrated model (the effect "
+      "at 0) and from the base, and the lower χ² kept. Closure = (χ²_base − χ²)/(χ²_base − n), "
+      "the share of the gap above the replicate-scatter floor. χ²_t sums the rows' normal scores "
+      "(z for Student's t with the "
       "replicates' degrees of freedom{}): the verdict's tests take it.\n\n",
       d.iterations,
       d.resolution != 0 && d.resolution_covariance == ResolutionCovariance::rank_one
@@ -407,6 +418,11 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
         "{:.2f} (the best: step {}; −1: none beat the model it started from){}.\n\n",
         g.label, g.start, fmt::join(g.chi2_history, ", "), g.best_iteration,
         g.effect >= 0 ? fmt::format("; strength {:.4g}", g.strength) : "");
+    if (g.starts.size() > 1)
+      md += fmt::format(
+          "Recalibrated from both starts: from the {} model χ² {:.2f} (kept), from the {} model "
+          "{:.2f}.\n\n",
+          g.starts[0].start, g.starts[0].chi2, g.starts[1].start, g.starts[1].chi2);
     for (std::size_t c = 0; c < g.overrides.size(); ++c)
       md += fmt::format("- {}: `{}`\n", d.cases[c].data, fmt::join(g.overrides[c], "`, `"));
     md += "\n" + gap_table(g.rows, false, q);

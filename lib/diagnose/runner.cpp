@@ -36,17 +36,36 @@ RecalibrationStart start_at_base(const Diagnosis& d, const DiagnosisResult& res,
 }
 
 /// Effect e's recalibration from the recalibrated model `recal` (the effect at 0, §23.5): r
-/// there, whitened by its rows, its latest J, and §23.3's S_e. Where recalibration kept the base
-/// model the start is the base's own.
+/// there, its latest J (§23.3's where it ran none) and §23.3's S_e, all whitened by its rows.
+/// Where recalibration kept the base model the start is the base's own.
 RecalibrationStart start_at_recalibrated(const Diagnosis& d, const DiagnosisResult& res, int e,
                                          const ModelGap& recal) {
   RecalibrationStart st = start_at_base(d, res, e);
   if (recal.best_iteration < 0) return st;
   const std::vector<int> which = fitted_rows(recal.rows);
+  const Eigen::MatrixXd white = whitening(recal.rows, which);
   st.from = &recal;
-  st.residual = whitening(recal.rows, which) * standardised_residual(recal.rows, which);
-  st.jacobian = recal.jacobian;
+  st.residual = white * standardised_residual(recal.rows, which);
+  st.jacobian = white * (recal.jacobian.size() > 0 ? recal.jacobian : res.base_jacobian);
+  if (st.signature.size() > 0) st.signature = white * res.base_signatures.col(e);
   return st;
+}
+
+/// Effect e recalibrated from both starts (§23.5): from `recal` into `folder`, from the base
+/// into `from_base`; the lower χ² is kept (the recalibrated start on a tie), with both runs
+/// in its `starts`. Where recalibration kept the base model the two starts are one.
+ModelGap recalibrate_effect(const Evaluator& ev, const Diagnosis& d, const DiagnosisResult& res,
+                            int e, const ModelGap& recal, const std::filesystem::path& folder,
+                            const std::filesystem::path& from_base,
+                            const DiagnosisControl& control) {
+  ModelGap a = recalibrate(ev, start_at_recalibrated(d, res, e, recal), res.base, folder, control);
+  if (recal.best_iteration < 0) return a;
+  ModelGap b = recalibrate(ev, start_at_base(d, res, e), res.base, from_base, control);
+  const std::vector<StartRun> starts{{a.start, a.chi2, a.best_iteration},
+                                     {b.start, b.chi2, b.best_iteration}};
+  ModelGap& kept = b.chi2 < a.chi2 ? b : a;
+  kept.starts = &kept == &a ? starts : std::vector<StartRun>{starts[1], starts[0]};
+  return std::move(kept);
 }
 
 }  // namespace
@@ -58,8 +77,8 @@ ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
     throw std::logic_error("recalibrate_with: the diagnosis has no recalibrated model");
   Evaluator ev(d, library);
   ev.set_resolution(res.resolution_shift);
-  return recalibrate(ev, start_at_recalibrated(d, res, e, res.confirmed.front()), res.base, folder,
-                     control);
+  return recalibrate_effect(ev, d, res, e, res.confirmed.front(), folder, folder / "from_base",
+                            control);
 }
 
 DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& library,
@@ -229,6 +248,7 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   }
   const Eigen::MatrixXd white = whitening(res.base.rows, which);
   res.attribution = attribute(white * resid, white * jac, white * sigm, ranges, d.alpha);
+  res.base_jacobian = jac, res.base_signatures = sigm;
 
   // Stage 3: recalibration alone, and with each top effect, run (recalibrate.h).
   res.active.assign(static_cast<std::size_t>(n_absorb), false);
@@ -236,7 +256,7 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   for (int j = 0; j < n_absorb; ++j)
     res.active[static_cast<std::size_t>(j)] = jac.col(j).norm() > 1e-9 * largest && largest > 0;
   // The recalibrated model first, from the base; each effect model from it, the effect at 0,
-  // so that it never ends above it (the nested model's own optimum).
+  // so that it never ends above it (the nested model's own optimum), and from the base.
   std::vector<int> tried;
   for (const int e : res.attribution.ranking) {
     if (static_cast<int>(tried.size()) >= d.confirm_effects) break;
@@ -248,8 +268,9 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
                                       out / "recalibrate" / "model0", control));
   for (std::size_t m = 0; m < tried.size(); ++m)
     res.confirmed.push_back(
-        recalibrate(ev, start_at_recalibrated(d, res, tried[m], res.confirmed.front()), res.base,
-                    out / "recalibrate" / fmt::format("model{}", m + 1), control));
+        recalibrate_effect(ev, d, res, tried[m], res.confirmed.front(),
+                           out / "recalibrate" / fmt::format("model{}", m + 1),
+                           out / "recalibrate" / fmt::format("model{}_from_base", m + 1), control));
   // The verdict on the models run: the recalibrated model against the noise, then the best
   // effect model against it by the likelihood ratio (Bonferroni over the effects that apply).
   {

@@ -5,11 +5,12 @@
 //                (and replicate): computed once per
 //                base model, reused by any diagnosis that names the same folder (resume).
 //   recalibrate/ the model recalibrated, and with each top effect added, by trust-region
-//                Gauss–Newton (recalibrate.h): the recalibrated model from the base with the
-//                signatures' linear model, each effect model from the recalibrated one (the
-//                effect at 0), then `iterations` further steps from the sensitivities computed
-//                again at the best point; the gap after is the simulated one of the best point,
-//                not a prediction.
+//                Gauss–Newton (recalibrate.h): the recalibrated model (model0) from the base
+//                with the signatures' linear model; each effect model twice, from the
+//                recalibrated one with the effect at 0 (model<m>) and from the base
+//                (model<m>_from_base), the lower χ² kept; each with `iterations` further steps
+//                from the sensitivities computed again at the best point. The gap after is the
+//                simulated one of the best point, not a prediction.
 #pragma once
 
 #include <atomic>
@@ -26,6 +27,13 @@
 #include "diagnose/gap.h"
 
 namespace stalk::diagnose {
+
+/// One recalibration of an effect model: the model it started from, its χ² and best step.
+struct StartRun {
+  std::string start;
+  double chi2 = 0.0;
+  int best_iteration = 0;
+};
 
 /// A model run in full: its overrides per load case and the rows of its gap.
 struct ModelGap {
@@ -45,10 +53,13 @@ struct ModelGap {
   std::vector<double> chi2_history;  ///< χ² of the calibration rows at each point run, in order
                                      ///< (a step's retries included)
   std::string start = "base";        ///< the model the steps started from: base, recalibrated
-  int best_iteration = 0;            ///< the step whose point is kept (−1: the start itself)
-  /// The whitened sensitivities per ln p of every absorbed parameter over the calibration rows,
-  /// the latest run at the best point or at an earlier one (§23.3's J where none was run): the
-  /// linear model an effect model recalibrated from this one starts with.
+  /// An effect model's recalibrations from both starts, the one kept first (empty: one run).
+  std::vector<StartRun> starts;
+  int best_iteration = 0;  ///< the step whose point is kept (−1: the start itself)
+  /// The sensitivities per ln p of every absorbed parameter over the calibration rows, in the
+  /// SEs of the point they were run at (not whitened), the latest run at the best point or at
+  /// an earlier one; empty where none was run. An effect model recalibrated from this one
+  /// starts with them (DiagnosisResult::base_jacobian where empty).
   Eigen::MatrixXd jacobian;
 };
 
@@ -59,6 +70,9 @@ struct DiagnosisResult {
   std::vector<std::string> absorb_labels, effect_names;
   std::vector<std::string> effect_notes;  ///< per effect: why it does not apply ("" if it does)
   Attribution attribution;
+  /// §23.3's J (per ln p of every absorbed parameter) and S (per unit strength of each effect)
+  /// over the attribution rows, in the table's SEs, not whitened.
+  Eigen::MatrixXd base_jacobian, base_signatures;
   std::vector<ModelGap> confirmed;  ///< recalibrated, then with each top effect
   std::vector<bool> active;         ///< per absorbed parameter: any row feels it
   /// Per load case and quantity, the resolution shift d of the base model, s_d = |d|
@@ -89,9 +103,8 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
                               const std::filesystem::path& out, const DiagnosisControl& control);
 
 /// Effect e (index in Diagnosis::effects) added to the model and recalibrated as stage 3 does,
-/// from the recalibrated model (res.confirmed.front()) with e's signature (e first at its
-/// reference strength where the attribution found it absorbed), into `folder`: what a user
-/// told the effect would run.
+/// from the recalibrated model (res.confirmed.front()) into `folder` and from the base into
+/// `folder`/from_base, the lower χ² kept: what a user told the effect would run.
 ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
                           const DiagnosisResult& res, int e, const std::filesystem::path& folder,
                           const DiagnosisControl& control);

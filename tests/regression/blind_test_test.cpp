@@ -5,7 +5,7 @@
 // name its truth, the base model's calibration to the null specimens must remove most of the
 // particle-size gap, the null dataset must not be pinned on an effect, the compliance
 // dataset must rank and name fixture_compliance, and no effect model may end above the
-// recalibrated model it starts from. The full blind test is a benchmark
+// recalibrated model (one of its two starts). The full blind test is a benchmark
 // (docs/validation.md).
 #include <cstdlib>
 #include <fstream>
@@ -82,8 +82,9 @@ TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and th
   CHECK(nulls == 1);
   CHECK(compliance == 1);
 
-  // Each effect model starts at the recalibrated model with the effect at 0 (theory §23.5), so
-  // it never ends above it; one that no step improved keeps that point and its overrides.
+  // Each effect model is recalibrated from the recalibrated model with the effect at 0 and
+  // from the base (theory §23.5), and the lower χ² kept, so it never ends above the
+  // recalibrated model; kept from there with no step beating it, it keeps that point.
   for (const nlohmann::json& d : score["datasets"]) {
     const std::string id = d["id"];
     const nlohmann::json j = read_json(run / "diagnoses" / id / "diagnosis.json");
@@ -92,14 +93,28 @@ TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and th
     const nlohmann::json& recal = models[0];
     CHECK(recal["start"] == "base");
     for (std::size_t m = 1; m < models.size(); ++m) {
-      INFO(id << ": " << models[m]["label"] << " χ² " << models[m]["chi2"] << " against "
-              << recal["chi2"] << ", best step " << models[m]["best_iteration"]);
-      CHECK(models[m]["start"] == (recal["best_iteration"] < 0 ? "base" : "recalibrated"));
-      CHECK(models[m]["chi2"].get<double>() <= recal["chi2"].get<double>());
-      if (models[m]["best_iteration"] < 0) {
-        CHECK(models[m]["chi2"].get<double>() == recal["chi2"].get<double>());
-        CHECK(models[m]["overrides"] == recal["overrides"]);
+      const nlohmann::json& g = models[m];
+      INFO(id << ": " << g["label"] << " from the " << g["start"] << " model, χ² " << g["chi2"]
+              << " against " << recal["chi2"] << ", best step " << g["best_iteration"]
+              << ", starts " << g["starts"].dump());
+      CHECK(g["chi2"].get<double>() <= recal["chi2"].get<double>());
+      if (recal["best_iteration"] < 0) {
+        CHECK(g["start"] == "base");
+        continue;
       }
+      // Both starts run, the kept one first and the lower.
+      REQUIRE(g["starts"].size() == 2);
+      CHECK(g["starts"][0]["start"] == g["start"]);
+      CHECK(g["starts"][0]["chi2"].get<double>() == g["chi2"].get<double>());
+      CHECK(g["starts"][0]["chi2"].get<double>() <= g["starts"][1]["chi2"].get<double>());
+      for (const nlohmann::json& s : g["starts"])
+        if (s["start"] == "recalibrated") {
+          CHECK(s["chi2"].get<double>() <= recal["chi2"].get<double>());
+          if (s["best_iteration"] < 0)
+            CHECK(s["chi2"].get<double>() == recal["chi2"].get<double>());
+        }
+      if (g["start"] == "recalibrated" && g["best_iteration"] < 0)
+        CHECK(g["overrides"] == recal["overrides"]);
     }
   }
   CHECK(score["score"]["null_false_positive"]["hits"] == 0);

@@ -158,13 +158,14 @@ TEST_CASE("z, closure and the information criteria", "[diagnose]") {
 }
 
 TEST_CASE("the resolution shift is the change recalibration cannot take up", "[diagnose]") {
-  // Three fitted rows of case 0 (SE 0.5, 2, 4) and two held-out rows of case 1. The particles
-  // × k change the fitted rows by (1, 0, 4), (2, 0, 1) in SEs; J's one column (1, 1, 0) takes
-  // up (1, 1, 0) of it with δ = 1, leaving (1, −1, 1): d = (0.5, −2, 4), with its signs. A
-  // held-out row keeps its change less what δ moves it by: −3 − 2·1 = −5 for J_held = 2 (the
-  // whole −3 without a held-out J); a row without a value in the scaled run gets 0 and a note.
+  // Three fitted rows of case 0 (SE 0.5, 2, 4) and two held-out rows of case 1 (SE 2, 1).
+  // The particles × k change the fitted rows by (1, 0, 4), (2, 0, 1) in SEs; J's one column
+  // (1, 1, 0) takes up (1, 1, 0) of it with δ = 1, leaving (1, −1, 1): d = (0.5, −2, 4), with
+  // its signs. A held-out row keeps its change less what δ moves it by, in its SE:
+  // −3 − 2·(2·1) = −7 for J_held = 2 (the whole −3 without a held-out J); a row without a
+  // value in the scaled run gets 0 and a note.
   std::vector<GapRow> rows(5);
-  const double se[] = {0.5, 2.0, 4.0, 1.0, 1.0};
+  const double se[] = {0.5, 2.0, 4.0, 2.0, 1.0};
   const double base[] = {10, 20, 30, 40, 50}, scaled[] = {11, 20, 34, 37, std::nan("")};
   diagnose::PointValues v0(2), v1(2);
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -189,7 +190,7 @@ TEST_CASE("the resolution shift is the change recalibration cannot take up", "[d
   STALK_CHECK_REL(sd[0][0], 0.5, 1e-12);
   STALK_CHECK_REL(sd[0][1], -2.0, 1e-12);
   STALK_CHECK_REL(sd[0][2], 4.0, 1e-12);
-  STALK_CHECK_REL(sd[1][0], -5.0, 1e-12);
+  STALK_CHECK_REL(sd[1][0], -7.0, 1e-12);
   CHECK(sd[1][1] == 0.0);
   REQUIRE(notes.size() == 1);
   CHECK(notes[0].find("q4 in c1 has no value") != std::string::npos);
@@ -218,7 +219,7 @@ TEST_CASE("the resolution shift is the change recalibration cannot take up", "[d
   STALK_CHECK_REL(floor[1][0], -3.0, 1e-12);
   // A fitted row without a value takes no part: the other two are projected alone, on J's
   // rows there, (2, 1) off (1, 0) with δ = 2, leaving (0, 1), and the held-out row becomes
-  // −3 − 2·2 = −7; the row itself gets 0 and a note.
+  // −3 − 2·(2·2) = −11; the row itself gets 0 and a note.
   notes.clear();
   v1[0][1] = {std::nan("")};
   const auto missing =
@@ -226,7 +227,7 @@ TEST_CASE("the resolution shift is the change recalibration cannot take up", "[d
   CHECK(missing[0][0] == Approx(0.0).margin(1e-12));
   CHECK(missing[0][1] == 0.0);
   STALK_CHECK_REL(missing[0][2], 4.0, 1e-12);
-  STALK_CHECK_REL(missing[1][0], -7.0, 1e-12);
+  STALK_CHECK_REL(missing[1][0], -11.0, 1e-12);
   REQUIRE(notes.size() == 2);
   CHECK(notes[0].find("q1 in c0 has no value") != std::string::npos);
 }
