@@ -212,6 +212,7 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
     const std::vector<std::size_t> q = quantity_indices(best.rows, ev.n_cases());
     const double compliance = transform ? best_s : 0.0;
     const Eigen::MatrixXd white = whitening(best.rows, which);
+    jacobian = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(which.size()), n_p);
     lin.r = white * standardised_residual(best.rows, which);
     lin.a = Eigen::MatrixXd::Zero(lin.r.size(), n_v);
     int point = 0;
@@ -233,9 +234,7 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
       for (Eigen::Index i = 0; i < col.size(); ++i)
         if (!std::isfinite(col(i))) col(i) = 0.0;
       lin.a.col(k) = white * col * scale[static_cast<std::size_t>(k)];
-      if (k == effect_column) continue;
-      if (jacobian.rows() != col.size()) jacobian = Eigen::MatrixXd::Zero(col.size(), n_p);
-      jacobian.col(columns[static_cast<std::size_t>(k)]) = col;
+      if (k != effect_column) jacobian.col(columns[static_cast<std::size_t>(k)]) = col;
     }
     ++step;
   }

@@ -98,15 +98,22 @@ TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and th
               << " against " << recal["chi2"] << ", best step " << g["best_iteration"]
               << ", starts " << g["starts"].dump());
       CHECK(g["chi2"].get<double>() <= recal["chi2"].get<double>());
-      if (recal["best_iteration"] < 0) {
+      if (recal["best_iteration"] < 0) {  // the two starts are one
         CHECK(g["start"] == "base");
+        CHECK(g["starts"].empty());
         continue;
       }
-      // Both starts run, the kept one first and the lower.
+      // Both starts run, the kept one first and the lower (the base only when strictly).
       REQUIRE(g["starts"].size() == 2);
       CHECK(g["starts"][0]["start"] == g["start"]);
+      CHECK(g["starts"][0]["start"] != g["starts"][1]["start"]);
+      for (const nlohmann::json& s : g["starts"])
+        CHECK((s["start"] == "base" || s["start"] == "recalibrated"));
       CHECK(g["starts"][0]["chi2"].get<double>() == g["chi2"].get<double>());
-      CHECK(g["starts"][0]["chi2"].get<double>() <= g["starts"][1]["chi2"].get<double>());
+      if (g["start"] == "base")
+        CHECK(g["starts"][0]["chi2"].get<double>() < g["starts"][1]["chi2"].get<double>());
+      else
+        CHECK(g["starts"][0]["chi2"].get<double>() <= g["starts"][1]["chi2"].get<double>());
       for (const nlohmann::json& s : g["starts"])
         if (s["start"] == "recalibrated") {
           CHECK(s["chi2"].get<double>() <= recal["chi2"].get<double>());
