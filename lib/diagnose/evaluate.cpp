@@ -292,9 +292,9 @@ std::vector<std::vector<double>> resolution_shift(
     int rank = 0;
     const Eigen::VectorXd delta =
         pseudo_inverse(fitted_jac, rank, nullptr, 1.0 / kParameterHalfRange) * fitted;
-    for (std::size_t i = 0; i < held.size(); ++i) {
+    for (std::size_t i = 0; i < held.size() && rank > 0; ++i) {
       const auto r = static_cast<std::size_t>(held[i]);
-      if (std::isfinite(change[r]) && std::isfinite(rows[r].se) && rank > 0)
+      if (std::isfinite(change[r]) && std::isfinite(rows[r].se))
         change[r] -= rows[r].se * jac_held.row(static_cast<Eigen::Index>(i)).dot(delta);
     }
   }

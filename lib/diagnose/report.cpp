@@ -393,8 +393,8 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
       "run is kept. An effect model is recalibrated from the recalibrated model (the effect "
       "at 0) and from the base, and the lower χ² kept. Closure = (χ²_base − χ²)/(χ²_base − n), "
       "the share of the gap above the replicate-scatter floor. χ²_t sums the rows' normal scores "
-      "(z for Student's t with the "
-      "replicates' degrees of freedom{}): the verdict's tests take it.\n\n",
+      "(z for Student's t with the replicates' degrees of freedom{}): the verdict's tests take "
+      "it.\n\n",
       d.iterations,
       d.resolution != 0 && d.resolution_covariance == ResolutionCovariance::rank_one
           ? "; χ² and χ²_t of the whitened rows, theory §23.2"

@@ -35,13 +35,12 @@ RecalibrationStart start_at_base(const Diagnosis& d, const DiagnosisResult& res,
   return st;
 }
 
-/// Effect e's recalibration from the recalibrated model `recal` (the effect at 0, §23.5): r
-/// there, its latest J (§23.3's where it ran none) and §23.3's S_e, all whitened by its rows.
-/// Where recalibration kept the base model the start is the base's own.
+/// Effect e's recalibration from the recalibrated model `recal` (the effect at 0, §23.5), which
+/// moved from the base: r there, its latest J (§23.3's where it ran none) and §23.3's S_e, all
+/// whitened by its rows.
 RecalibrationStart start_at_recalibrated(const Diagnosis& d, const DiagnosisResult& res, int e,
                                          const ModelGap& recal) {
   RecalibrationStart st = start_at_base(d, res, e);
-  if (recal.best_iteration < 0) return st;
   const std::vector<int> which = fitted_rows(recal.rows);
   const Eigen::MatrixXd white = whitening(recal.rows, which);
   st.from = &recal;
@@ -58,13 +57,15 @@ ModelGap recalibrate_effect(const Evaluator& ev, const Diagnosis& d, const Diagn
                             int e, const ModelGap& recal, const std::filesystem::path& folder,
                             const std::filesystem::path& from_base,
                             const DiagnosisControl& control) {
+  if (recal.best_iteration < 0)
+    return recalibrate(ev, start_at_base(d, res, e), res.base, folder, control);
   ModelGap a = recalibrate(ev, start_at_recalibrated(d, res, e, recal), res.base, folder, control);
-  if (recal.best_iteration < 0) return a;
   ModelGap b = recalibrate(ev, start_at_base(d, res, e), res.base, from_base, control);
-  const std::vector<StartRun> starts{{a.start, a.chi2, a.best_iteration},
-                                     {b.start, b.chi2, b.best_iteration}};
-  ModelGap& kept = b.chi2 < a.chi2 ? b : a;
-  kept.starts = &kept == &a ? starts : std::vector<StartRun>{starts[1], starts[0]};
+  const bool base_kept = b.chi2 < a.chi2;
+  ModelGap& kept = base_kept ? b : a;
+  const ModelGap& other = base_kept ? a : b;
+  kept.starts = {{kept.start, kept.chi2, kept.best_iteration},
+                 {other.start, other.chi2, other.best_iteration}};
   return std::move(kept);
 }
 
