@@ -60,8 +60,10 @@ nlohmann::json row_json(const GapRow& r) {
 nlohmann::json starts_json(const std::vector<StartRun>& starts) {
   nlohmann::json out = nlohmann::json::array();
   for (const StartRun& r : starts)
-    out.push_back(
-        {{"start", r.start}, {"chi2", num(r.chi2)}, {"best_iteration", r.best_iteration}});
+    out.push_back({{"start", r.start},
+                   {"chi2", num(r.chi2)},
+                   {"chi2_t", num(r.chi2_t)},
+                   {"best_iteration", r.best_iteration}});
   return out;
 }
 
@@ -391,7 +393,7 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
       "each top effect and its strength, by trust-region Gauss–Newton from the linear model of "
       "§2 ({} further steps, the sensitivities run again at each best point); the best point "
       "run is kept. An effect model is recalibrated from the recalibrated model (the effect "
-      "at 0) and from the base, and the lower χ² kept. Closure = (χ²_base − χ²)/(χ²_base − n), "
+      "at 0) and from the base, and the lower χ²_t kept. Closure = (χ²_base − χ²)/(χ²_base − n), "
       "the share of the gap above the replicate-scatter floor. χ²_t sums the rows' normal scores "
       "(z for Student's t with the replicates' degrees of freedom{}): the verdict's tests take "
       "it.\n\n",
@@ -420,9 +422,10 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
         g.effect >= 0 ? fmt::format("; strength {:.4g}", g.strength) : "");
     if (g.starts.size() > 1)
       md += fmt::format(
-          "Recalibrated from both starts: from the {} model χ² {:.2f} (kept), from the {} model "
-          "{:.2f}.\n\n",
-          g.starts[0].start, g.starts[0].chi2, g.starts[1].start, g.starts[1].chi2);
+          "Recalibrated from both starts, the lower χ²_t kept: from the {} model χ²_t {:.2f} "
+          "(χ² {:.2f}; kept), from the {} model χ²_t {:.2f} (χ² {:.2f}).\n\n",
+          g.starts[0].start, g.starts[0].chi2_t, g.starts[0].chi2, g.starts[1].start,
+          g.starts[1].chi2_t, g.starts[1].chi2);
     for (std::size_t c = 0; c < g.overrides.size(); ++c)
       md += fmt::format("- {}: `{}`\n", d.cases[c].data, fmt::join(g.overrides[c], "`, `"));
     md += "\n" + gap_table(g.rows, false, q);

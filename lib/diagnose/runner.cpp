@@ -51,8 +51,9 @@ RecalibrationStart start_at_recalibrated(const Diagnosis& d, const DiagnosisResu
 }
 
 /// Effect e recalibrated from both starts (§23.5): from `recal` into `folder`, from the base
-/// into `from_base`; the lower χ² is kept (the recalibrated start on a tie), with both runs
-/// in its `starts`. Where recalibration kept the base model the two starts are one.
+/// into `from_base`; the lower χ²_t, the verdict's measure, is kept (the recalibrated start
+/// on a tie), with both runs in its `starts`. Where recalibration kept the base model the two
+/// starts are one.
 ModelGap recalibrate_effect(const Evaluator& ev, const Diagnosis& d, const DiagnosisResult& res,
                             int e, const ModelGap& recal, const std::filesystem::path& folder,
                             const std::filesystem::path& from_base,
@@ -61,11 +62,11 @@ ModelGap recalibrate_effect(const Evaluator& ev, const Diagnosis& d, const Diagn
     return recalibrate(ev, start_at_base(d, res, e), res.base, folder, control);
   ModelGap a = recalibrate(ev, start_at_recalibrated(d, res, e, recal), res.base, folder, control);
   ModelGap b = recalibrate(ev, start_at_base(d, res, e), res.base, from_base, control);
-  const bool base_kept = b.chi2 < a.chi2;
+  const bool base_kept = b.chi2_t < a.chi2_t;
   ModelGap& kept = base_kept ? b : a;
   const ModelGap& other = base_kept ? a : b;
-  kept.starts = {{kept.start, kept.chi2, kept.best_iteration},
-                 {other.start, other.chi2, other.best_iteration}};
+  kept.starts = {{kept.start, kept.chi2, kept.chi2_t, kept.best_iteration},
+                 {other.start, other.chi2, other.chi2_t, other.best_iteration}};
   return std::move(kept);
 }
 

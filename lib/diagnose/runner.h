@@ -8,7 +8,7 @@
 //                Gauss–Newton (recalibrate.h): the recalibrated model (model0) from the base
 //                with the signatures' linear model; each effect model twice, from the
 //                recalibrated one with the effect at 0 (model<m>) and from the base
-//                (model<m>_from_base), the lower χ² kept; each with `iterations` further steps
+//                (model<m>_from_base), the lower χ²_t kept; each with `iterations` further steps
 //                from the sensitivities computed again at the best point. The gap after is the
 //                simulated one of the best point, not a prediction.
 #pragma once
@@ -28,10 +28,11 @@
 
 namespace stalk::diagnose {
 
-/// One recalibration of an effect model: the model it started from, its χ² and best step.
+/// One recalibration of an effect model: the model it started from, its χ², χ²_t and best
+/// step.
 struct StartRun {
   std::string start;
-  double chi2 = 0.0;
+  double chi2 = 0.0, chi2_t = 0.0;
   int best_iteration = 0;
 };
 
@@ -104,7 +105,7 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
 
 /// Effect e (index in Diagnosis::effects) added to the model and recalibrated as stage 3 does,
 /// from the recalibrated model (res.confirmed.front()) into `folder` and from the base into
-/// `folder`/from_base, the lower χ² kept: what a user told the effect would run.
+/// `folder`/from_base, the lower χ²_t kept: what a user told the effect would run.
 ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
                           const DiagnosisResult& res, int e, const std::filesystem::path& folder,
                           const DiagnosisControl& control);

@@ -83,8 +83,9 @@ TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and th
   CHECK(compliance == 1);
 
   // Each effect model is recalibrated from the recalibrated model with the effect at 0 and
-  // from the base (theory §23.5), and the lower χ² kept, so it never ends above the
-  // recalibrated model; kept from there with no step beating it, it keeps that point.
+  // from the base (theory §23.5), and the lower χ²_t (the verdict's measure) kept; the start at
+  // the recalibrated model never ends above it in χ², and kept from there with no step beating
+  // it, it keeps that point.
   for (const nlohmann::json& d : score["datasets"]) {
     const std::string id = d["id"];
     const nlohmann::json j = read_json(run / "diagnoses" / id / "diagnosis.json");
@@ -97,23 +98,26 @@ TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and th
       INFO(id << ": " << g["label"] << " from the " << g["start"] << " model, χ² " << g["chi2"]
               << " against " << recal["chi2"] << ", best step " << g["best_iteration"]
               << ", starts " << g["starts"].dump());
-      CHECK(g["chi2"].get<double>() <= recal["chi2"].get<double>());
-      if (recal["best_iteration"] < 0) {  // the two starts are one
+      if (recal["best_iteration"] < 0) {  // the two starts are one, from the base
+        CHECK(g["chi2"].get<double>() <= recal["chi2"].get<double>());
         CHECK(g["start"] == "base");
         CHECK(g["starts"].empty());
         continue;
       }
-      // Both starts run, the kept one first and the lower (the base only when strictly).
+      // Both starts run, the kept one first and the lower in χ²_t (the base only when
+      // strictly).
       REQUIRE(g["starts"].size() == 2);
       CHECK(g["starts"][0]["start"] == g["start"]);
       CHECK(g["starts"][0]["start"] != g["starts"][1]["start"]);
       for (const nlohmann::json& s : g["starts"])
         CHECK((s["start"] == "base" || s["start"] == "recalibrated"));
       CHECK(g["starts"][0]["chi2"].get<double>() == g["chi2"].get<double>());
+      CHECK(g["starts"][0]["chi2_t"].get<double>() == g["chi2_t"].get<double>());
+      const double kept = g["starts"][0]["chi2_t"], other = g["starts"][1]["chi2_t"];
       if (g["start"] == "base")
-        CHECK(g["starts"][0]["chi2"].get<double>() < g["starts"][1]["chi2"].get<double>());
+        CHECK(kept < other);
       else
-        CHECK(g["starts"][0]["chi2"].get<double>() <= g["starts"][1]["chi2"].get<double>());
+        CHECK(kept <= other);
       for (const nlohmann::json& s : g["starts"])
         if (s["start"] == "recalibrated") {
           CHECK(s["chi2"].get<double>() <= recal["chi2"].get<double>());

@@ -147,12 +147,13 @@ TEST_CASE("a diagnosis names the fixture compliance its data were made with", "[
   INFO("chi2 recalibrated " << models[0]["chi2"] << ", with the effect " << models[1]["chi2"]);
   CHECK(models[1]["chi2"].get<double>() < models[0]["chi2"].get<double>());
   // The effect model is recalibrated from the recalibrated one and from the base, the lower
-  // χ² kept (theory §23.5).
+  // χ²_t kept (theory §23.5).
   CHECK(models[0]["start"] == "base");
   REQUIRE(models[1]["starts"].size() == 2);
   CHECK(models[1]["starts"][0]["chi2"] == models[1]["chi2"]);
-  CHECK(models[1]["starts"][0]["chi2"].get<double>() <=
-        models[1]["starts"][1]["chi2"].get<double>());
+  CHECK(models[1]["starts"][0]["chi2_t"] == models[1]["chi2_t"]);
+  CHECK(models[1]["starts"][0]["chi2_t"].get<double>() <=
+        models[1]["starts"][1]["chi2_t"].get<double>());
   CHECK(models[1]["starts"][0]["start"] != models[1]["starts"][1]["start"]);
   const double recalibrated = models[1]["strength"].get<double>();
   INFO("recalibrated compliance " << recalibrated << " um/N");
