@@ -72,7 +72,9 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
   ModelGap best = origin;
   best.label = start.label, best.effect = start.effect, best.strength = 0.0;
   best.parameters = start.parameters, best.best_iteration = -1;
-  best.start = start.from != nullptr ? origin.label : "base";
+  best.start = !start.at_model.empty() ? start.at_model
+               : start.from != nullptr ? origin.label
+                                       : "base";
   best.chi2_history.clear();
   if (best.parameters_log.size() != n_p) best.parameters_log = Eigen::VectorXd::Zero(n_p);
   finish_gap(best, &base);
@@ -113,46 +115,13 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
   };
 
   std::vector<double> history;
-  double radius = kStartRadius;
-  int step = 0, retry = 0;
-  for (;;) {
-    Eigen::VectorXd delta = trust_region_step(lin.a, lin.r, radius, kFloor).delta;
-    Eigen::VectorXd x;
-    double s = 0.0;
-    point_of(delta, x, s);
-    if (info != nullptr && (s < info->lowest || s > info->highest)) {
-      // The strength at its bound, and the parameters solved again with it fixed there.
-      const double bound = std::clamp(s, info->lowest, info->highest);
-      const double de = (bound - best_s) / scale.back();
-      const Eigen::VectorXd rest =
-          trust_region_step(lin.a.leftCols(n_v - 1), lin.r - lin.a.col(effect_column) * de, radius,
-                            kFloor)
-              .delta;
-      delta.head(n_v - 1) = rest;
-      delta(effect_column) = de;
-      point_of(delta, x, s);
-      s = bound;
-    }
-    if (step == 0 && no_estimate) s = start.strength;
-    // The step as run (after the parameters' clamps) and the χ² it was predicted to reach.
-    for (Eigen::Index k = 0; k < n_v; ++k)
-      delta(k) = (k == effect_column ? s - best_s
-                                     : x(columns[static_cast<std::size_t>(k)]) -
-                                           best_x(columns[static_cast<std::size_t>(k)])) /
-                 scale[static_cast<std::size_t>(k)];
-    if (delta.norm() == 0.0) break;  // nothing left to step
-    const double predicted = (lin.r - lin.a * delta).squaredNorm();
-
+  // Runs the model at (x, s) in every load case into folder/name.
+  const auto run_at = [&](const Eigen::VectorXd& x, double s, const std::string& name,
+                          const std::string& message, RunPoint& p) {
     const std::vector<std::vector<std::string>> overrides = point_overrides(ev, start.effect, x, s);
-    RunPoint p;
     p.study = point_study(d, {overrides});
-    const std::string name =
-        retry > 0 ? fmt::format("step{}_retry{}", step, retry) : fmt::format("step{}", step);
     p.dir = folder / name;
-    p.records =
-        ev.run(p.study, p.dir, control,
-               retry > 0 ? fmt::format("{} (step {}, radius cut {}×)", start.label, step, retry)
-                         : fmt::format("{} (step {})", start.label, step));
+    p.records = ev.run(p.study, p.dir, control, message);
     ModelGap g;
     g.label = start.label, g.effect = start.effect, g.strength = s, g.start = best.start;
     g.parameters = start.parameters;
@@ -163,26 +132,17 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
       g.runs.push_back(ev.run_folder(p.dir, 0, c));
     finish_gap(g, &base);
     history.push_back(g.chi2);
-    // A point that lost rows (a run without a value) is no fit, however small its χ².
-    const bool whole = g.n == base.n && g.n_held_out == base.n_held_out;
-    if (!(whole && g.chi2 < best.chi2)) {
-      if (retry == kShrinks) break;
-      ++retry, radius = 0.25 * delta.norm();
-      continue;
-    }
-    const double drop = lin.r.squaredNorm() - predicted;
-    const double rho = drop > 0 ? (best.chi2 - g.chi2) / drop : 0.0;
-    if (rho > 0.75 && delta.norm() > 0.9 * radius)
-      radius = std::min(2.0 * radius, kMaxRadius);
-    else if (rho < 0.25)
-      radius = 0.5 * delta.norm();
-    best = g, best.best_iteration = step, best_x = x, best_s = s, best_point = p;
-    retry = 0;
-    if (step >= d.iterations) break;
-
-    // The sensitivities at the new best point.
+    return g;
+  };
+  // A point that lost rows (a run without a value) is no fit, however small its χ².
+  const auto whole = [&](const ModelGap& g) {
+    return g.n == base.n && g.n_held_out == base.n_held_out;
+  };
+  // The sensitivities at the best point (step<step>_sensitivities) and its linear model; false
+  // when it has no calibration rows.
+  const auto linearise = [&](int step) {
     const std::vector<int> which = fitted_rows(best.rows);
-    if (which.empty()) break;
+    if (which.empty()) return false;
     std::vector<std::vector<std::vector<std::string>>> points;
     std::vector<double> steps(static_cast<std::size_t>(n_v), 0.0);
     for (Eigen::Index k = 0; k < n_v; ++k) {
@@ -236,6 +196,79 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
       lin.a.col(k) = white * col * scale[static_cast<std::size_t>(k)];
       if (k != effect_column) jacobian.col(columns[static_cast<std::size_t>(k)]) = col;
     }
+    return true;
+  };
+
+  double radius = kStartRadius;
+  int step = 0, retry = 0, last = d.iterations;
+  if (start.at.size() > 0) {
+    // A given point: run first (step0) and stepped from however it compares with the model it
+    // came from, then iterations + 1 solved steps.
+    if (start.at.size() != n_p || start.effect >= 0)
+      throw std::logic_error("recalibrate: a start point is one of the base parameters alone");
+    RunPoint p;
+    ModelGap g = run_at(start.at, 0.0, "step0", fmt::format("{} (its start)", start.label), p);
+    if (!whole(g)) {
+      best.chi2_history = history;
+      return best;
+    }
+    best = g, best.best_iteration = 0, best_x = start.at, best_point = p;
+    if (!linearise(0)) {
+      best.chi2_history = history;
+      return best;
+    }
+    step = 1, last = d.iterations + 1;
+  }
+  for (;;) {
+    Eigen::VectorXd delta = trust_region_step(lin.a, lin.r, radius, kFloor).delta;
+    Eigen::VectorXd x;
+    double s = 0.0;
+    point_of(delta, x, s);
+    if (info != nullptr && (s < info->lowest || s > info->highest)) {
+      // The strength at its bound, and the parameters solved again with it fixed there.
+      const double bound = std::clamp(s, info->lowest, info->highest);
+      const double de = (bound - best_s) / scale.back();
+      const Eigen::VectorXd rest =
+          trust_region_step(lin.a.leftCols(n_v - 1), lin.r - lin.a.col(effect_column) * de, radius,
+                            kFloor)
+              .delta;
+      delta.head(n_v - 1) = rest;
+      delta(effect_column) = de;
+      point_of(delta, x, s);
+      s = bound;
+    }
+    if (step == 0 && no_estimate) s = start.strength;
+    // The step as run (after the parameters' clamps) and the χ² it was predicted to reach.
+    for (Eigen::Index k = 0; k < n_v; ++k)
+      delta(k) = (k == effect_column ? s - best_s
+                                     : x(columns[static_cast<std::size_t>(k)]) -
+                                           best_x(columns[static_cast<std::size_t>(k)])) /
+                 scale[static_cast<std::size_t>(k)];
+    if (delta.norm() == 0.0) break;  // nothing left to step
+    const double predicted = (lin.r - lin.a * delta).squaredNorm();
+
+    const std::string name =
+        retry > 0 ? fmt::format("step{}_retry{}", step, retry) : fmt::format("step{}", step);
+    RunPoint p;
+    ModelGap g =
+        run_at(x, s, name,
+               retry > 0 ? fmt::format("{} (step {}, radius cut {}×)", start.label, step, retry)
+                         : fmt::format("{} (step {})", start.label, step),
+               p);
+    if (!(whole(g) && g.chi2 < best.chi2)) {
+      if (retry == kShrinks) break;
+      ++retry, radius = 0.25 * delta.norm();
+      continue;
+    }
+    const double drop = lin.r.squaredNorm() - predicted;
+    const double rho = drop > 0 ? (best.chi2 - g.chi2) / drop : 0.0;
+    if (rho > 0.75 && delta.norm() > 0.9 * radius)
+      radius = std::min(2.0 * radius, kMaxRadius);
+    else if (rho < 0.25)
+      radius = 0.5 * delta.norm();
+    best = g, best.best_iteration = step, best_x = x, best_s = s, best_point = p;
+    retry = 0;
+    if (step >= last || !linearise(step)) break;
     ++step;
   }
   best.chi2_history = history;

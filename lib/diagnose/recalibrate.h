@@ -22,7 +22,10 @@
 // effect at s = 0: the same model, nested) or from the base model. The result is the best
 // point run, or the start itself (best_iteration −1) when none beat it, so a model never ends
 // above the model it started from in χ². An effect model is recalibrated from both starts
-// (runner.h), and the better kept.
+// (runner.h), and the better kept. The recalibrated model is also recalibrated from a given
+// point `at` (an effect model's best parameters with the effect removed): the point is run
+// (step0) and linearised, then iterations + 1 steps are solved from it; the result never ends
+// above that point, but may above the base (runner.h keeps the better recalibration).
 #pragma once
 
 #include <filesystem>
@@ -51,6 +54,11 @@ struct RecalibrationStart {
   /// where it ran none) and §23.3's S_e.
   Eigen::MatrixXd jacobian;
   Eigen::VectorXd residual, signature;
+  /// A point of the base parameters alone (δ ln p of each absorbed one; empty: none) to start
+  /// at instead: it is run first (step0) and its sensitivities there, and the steps go on from
+  /// it however its χ² compares with the base's; `at_model` names the model it was taken from.
+  Eigen::VectorXd at;
+  std::string at_model;
 };
 
 ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const ModelGap& base,

@@ -393,7 +393,9 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
       "each top effect and its strength, by trust-region Gauss–Newton from the linear model of "
       "§2 ({} further steps, the sensitivities run again at each best point); the best point "
       "run is kept. An effect model is recalibrated from the recalibrated model (the effect "
-      "at 0) and from the base, and the lower χ²_t kept. Closure = (χ²_base − χ²)/(χ²_base − n), "
+      "at 0) and from the base, and the lower χ²_t kept; the base parameters alone are then "
+      "recalibrated again from each effect model's best point (the effect removed), and the "
+      "lowest χ²_t kept. Closure = (χ²_base − χ²)/(χ²_base − n), "
       "the share of the gap above the replicate-scatter floor. χ²_t sums the rows' normal scores "
       "(z for Student's t with the replicates' degrees of freedom{}): the verdict's tests take "
       "it.\n\n",
@@ -420,12 +422,17 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
         "{:.2f} (the best: step {}; −1: none beat the model it started from){}.\n\n",
         g.label, g.start, fmt::join(g.chi2_history, ", "), g.best_iteration,
         g.effect >= 0 ? fmt::format("; strength {:.4g}", g.strength) : "");
-    if (g.starts.size() > 1)
+    if (g.starts.size() > 1) {
+      std::vector<std::string> others;
+      for (std::size_t k = 1; k < g.starts.size(); ++k)
+        others.push_back(fmt::format("from the {} model χ²_t {:.2f} (χ² {:.2f})", g.starts[k].start,
+                                     g.starts[k].chi2_t, g.starts[k].chi2));
       md += fmt::format(
-          "Recalibrated from both starts, the lower χ²_t kept: from the {} model χ²_t {:.2f} "
-          "(χ² {:.2f}; kept), from the {} model χ²_t {:.2f} (χ² {:.2f}).\n\n",
-          g.starts[0].start, g.starts[0].chi2_t, g.starts[0].chi2, g.starts[1].start,
-          g.starts[1].chi2_t, g.starts[1].chi2);
+          "Recalibrated from {} starts, the lowest χ²_t kept: from the {} model χ²_t {:.2f} "
+          "(χ² {:.2f}; kept), {}.\n\n",
+          g.starts.size(), g.starts[0].start, g.starts[0].chi2_t, g.starts[0].chi2,
+          fmt::join(others, ", "));
+    }
     for (std::size_t c = 0; c < g.overrides.size(); ++c)
       md += fmt::format("- {}: `{}`\n", d.cases[c].data, fmt::join(g.overrides[c], "`, `"));
     md += "\n" + gap_table(g.rows, false, q);

@@ -70,6 +70,36 @@ ModelGap recalibrate_effect(const Evaluator& ev, const Diagnosis& d, const Diagn
   return std::move(kept);
 }
 
+/// The recalibrated model (res.confirmed.front()) also recalibrated from each effect model's
+/// best point with the effect removed (§23.5), into `folder`/model0_from_model<m>, where that
+/// point is not the recalibrated model's own: an effect model may have found base parameters
+/// that recalibration from the base did not reach, and the likelihood ratio is then the
+/// effect's, not the better search's. The lowest χ²_t is kept (the start from the base on a
+/// tie), with every run in its `starts`.
+void recalibrate_from_effects(const Evaluator& ev, const Diagnosis& d, DiagnosisResult& res,
+                              const std::filesystem::path& folder,
+                              const DiagnosisControl& control) {
+  std::vector<ModelGap> runs{res.confirmed.front()};
+  for (std::size_t m = 1; m < res.confirmed.size(); ++m) {
+    const ModelGap& g = res.confirmed[m];
+    if (g.parameters_log.size() == 0 || g.parameters_log == runs.front().parameters_log) continue;
+    RecalibrationStart st = start_at_base(d, res, -1);
+    st.at = g.parameters_log, st.at_model = g.label;
+    runs.push_back(
+        recalibrate(ev, st, res.base, folder / fmt::format("model0_from_model{}", m), control));
+  }
+  if (runs.size() == 1) return;
+  std::size_t kept = 0;
+  for (std::size_t k = 1; k < runs.size(); ++k)
+    if (runs[k].chi2_t < runs[kept].chi2_t) kept = k;
+  ModelGap best = std::move(runs[kept]);
+  best.starts.push_back({best.start, best.chi2, best.chi2_t, best.best_iteration});
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    if (k != kept)
+      best.starts.push_back({runs[k].start, runs[k].chi2, runs[k].chi2_t, runs[k].best_iteration});
+  res.confirmed.front() = std::move(best);
+}
+
 }  // namespace
 
 ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
@@ -273,6 +303,7 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
         recalibrate_effect(ev, d, res, tried[m], res.confirmed.front(),
                            out / "recalibrate" / fmt::format("model{}", m + 1),
                            out / "recalibrate" / fmt::format("model{}_from_base", m + 1), control));
+  recalibrate_from_effects(ev, d, res, out / "recalibrate", control);
   // The verdict on the models run: the recalibrated model against the noise, then the best
   // effect model against it by the likelihood ratio (Bonferroni over the effects that apply).
   {

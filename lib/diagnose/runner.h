@@ -9,8 +9,10 @@
 //                with the signatures' linear model; each effect model twice, from the
 //                recalibrated one with the effect at 0 (model<m>) and from the base
 //                (model<m>_from_base), the lower χ²_t kept; each with `iterations` further steps
-//                from the sensitivities computed again at the best point. The gap after is the
-//                simulated one of the best point, not a prediction.
+//                from the sensitivities computed again at the best point; then the base
+//                parameters alone again from each effect model's best point, the effect removed
+//                (model0_from_model<m>), the lowest χ²_t kept as the recalibrated model. The gap
+//                after is the simulated one of the best point, not a prediction.
 #pragma once
 
 #include <atomic>
@@ -54,7 +56,7 @@ struct ModelGap {
   std::vector<double> chi2_history;  ///< χ² of the calibration rows at each point run, in order
                                      ///< (a step's retries included)
   std::string start = "base";        ///< the model the steps started from: base, recalibrated
-  /// An effect model's recalibrations from both starts, the one kept first (empty: one run).
+  /// The model's recalibrations from each start, the one kept first (empty: one run).
   std::vector<StartRun> starts;
   int best_iteration = 0;  ///< the step whose point is kept (−1: the start itself)
   /// The sensitivities per ln p of every absorbed parameter over the calibration rows, in the

@@ -85,21 +85,52 @@ TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and th
   // Each effect model is recalibrated from the recalibrated model with the effect at 0 and
   // from the base (theory §23.5), and the lower χ²_t (the verdict's measure) kept; the start at
   // the recalibrated model never ends above it in χ², and kept from there with no step beating
-  // it, it keeps that point.
+  // it, it keeps that point. The recalibrated model is recalibrated again from each effect
+  // model's best point with the effect removed, and the lowest χ²_t kept.
   for (const nlohmann::json& d : score["datasets"]) {
     const std::string id = d["id"];
     const nlohmann::json j = read_json(run / "diagnoses" / id / "diagnosis.json");
     const nlohmann::json& models = j["how_far"];
     REQUIRE(models.size() >= 1);
     const nlohmann::json& recal = models[0];
-    CHECK(recal["start"] == "base");
+    INFO(id << ": the recalibrated model from the " << recal["start"] << " model, starts "
+            << recal["starts"].dump());
+    // The recalibration from the base: the model itself, or the entry of its starts.
+    double from_base = recal["chi2"];
+    int from_base_step = recal["best_iteration"];
+    if (recal["starts"].empty()) {
+      CHECK(recal["start"] == "base");
+    } else {
+      REQUIRE(recal["starts"].size() == models.size());
+      CHECK(recal["starts"][0]["start"] == recal["start"]);
+      CHECK(recal["starts"][0]["chi2_t"].get<double>() == recal["chi2_t"].get<double>());
+      int n_base = 0;
+      for (std::size_t k = 0; k < recal["starts"].size(); ++k) {
+        const nlohmann::json& s = recal["starts"][k];
+        if (s["start"] == "base") {
+          ++n_base, from_base = s["chi2"], from_base_step = s["best_iteration"];
+        } else {
+          CHECK(s["start"].get<std::string>().rfind("recalibrated + ", 0) == 0);
+        }
+        if (k == 0) continue;
+        if (recal["start"] == "base")
+          CHECK(recal["chi2_t"].get<double>() <= s["chi2_t"].get<double>());
+        else
+          CHECK(recal["chi2_t"].get<double>() < s["chi2_t"].get<double>());
+      }
+      CHECK(n_base == 1);
+    }
+    if (d["named"] != "")
+      for (std::size_t m = 1; m < models.size(); ++m)
+        if (models[m]["label"] == "recalibrated + " + d["named"].get<std::string>())
+          CHECK(models[m]["chi2_t"].get<double>() < recal["chi2_t"].get<double>());
     for (std::size_t m = 1; m < models.size(); ++m) {
       const nlohmann::json& g = models[m];
       INFO(id << ": " << g["label"] << " from the " << g["start"] << " model, χ² " << g["chi2"]
-              << " against " << recal["chi2"] << ", best step " << g["best_iteration"]
-              << ", starts " << g["starts"].dump());
-      if (recal["best_iteration"] < 0) {  // the two starts are one, from the base
-        CHECK(g["chi2"].get<double>() <= recal["chi2"].get<double>());
+              << " against " << from_base << ", best step " << g["best_iteration"] << ", starts "
+              << g["starts"].dump());
+      if (from_base_step < 0) {  // the two starts are one, from the base
+        CHECK(g["chi2"].get<double>() <= from_base);
         CHECK(g["start"] == "base");
         CHECK(g["starts"].empty());
         continue;
@@ -120,11 +151,10 @@ TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and th
         CHECK(kept <= other);
       for (const nlohmann::json& s : g["starts"])
         if (s["start"] == "recalibrated") {
-          CHECK(s["chi2"].get<double>() <= recal["chi2"].get<double>());
-          if (s["best_iteration"] < 0)
-            CHECK(s["chi2"].get<double>() == recal["chi2"].get<double>());
+          CHECK(s["chi2"].get<double>() <= from_base);
+          if (s["best_iteration"] < 0) CHECK(s["chi2"].get<double>() == from_base);
         }
-      if (g["start"] == "recalibrated" && g["best_iteration"] < 0)
+      if (recal["start"] == "base" && g["start"] == "recalibrated" && g["best_iteration"] < 0)
         CHECK(g["overrides"] == recal["overrides"]);
     }
   }

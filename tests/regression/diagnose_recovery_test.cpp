@@ -146,9 +146,19 @@ TEST_CASE("a diagnosis names the fixture compliance its data were made with", "[
   REQUIRE(models.size() == 2);
   INFO("chi2 recalibrated " << models[0]["chi2"] << ", with the effect " << models[1]["chi2"]);
   CHECK(models[1]["chi2"].get<double>() < models[0]["chi2"].get<double>());
+  // The recalibrated model is recalibrated from the base and again from the effect model's
+  // best point with the effect removed, the lower χ²_t kept (theory §23.5).
+  REQUIRE(models[0]["starts"].size() == 2);
+  CHECK(models[0]["starts"][0]["start"] == models[0]["start"]);
+  CHECK(models[0]["starts"][0]["chi2_t"] == models[0]["chi2_t"]);
+  CHECK(models[0]["starts"][0]["chi2_t"].get<double>() <=
+        models[0]["starts"][1]["chi2_t"].get<double>());
+  CHECK(((models[0]["starts"][0]["start"] == "base" &&
+          models[0]["starts"][1]["start"] == "recalibrated + fixture_compliance") ||
+         (models[0]["starts"][1]["start"] == "base" &&
+          models[0]["starts"][0]["start"] == "recalibrated + fixture_compliance")));
   // The effect model is recalibrated from the recalibrated one and from the base, the lower
   // χ²_t kept (theory §23.5).
-  CHECK(models[0]["start"] == "base");
   REQUIRE(models[1]["starts"].size() == 2);
   CHECK(models[1]["starts"][0]["chi2"] == models[1]["chi2"]);
   CHECK(models[1]["starts"][0]["chi2_t"] == models[1]["chi2_t"]);
