@@ -210,11 +210,13 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
     ModelGap g = run_at(start.at, 0.0, "step0", fmt::format("{} (its start)", start.label), p);
     if (!whole(g)) {
       best.chi2_history = history;
+      best.jacobian = jacobian;
       return best;
     }
     best = g, best.best_iteration = 0, best_x = start.at, best_point = p;
     if (!linearise(0)) {
       best.chi2_history = history;
+      best.jacobian = jacobian;
       return best;
     }
     step = 1, last = d.iterations + 1;

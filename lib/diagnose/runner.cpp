@@ -1,5 +1,6 @@
 #include "diagnose/runner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -80,20 +81,27 @@ void recalibrate_from_effects(const Evaluator& ev, const Diagnosis& d, Diagnosis
                               const std::filesystem::path& folder,
                               const DiagnosisControl& control) {
   std::vector<ModelGap> runs{res.confirmed.front()};
+  std::vector<Eigen::VectorXd> points{runs.front().parameters_log};
   for (std::size_t m = 1; m < res.confirmed.size(); ++m) {
     const ModelGap& g = res.confirmed[m];
-    if (g.parameters_log.size() == 0 || g.parameters_log == runs.front().parameters_log) continue;
+    // An effect model that kept its start (the base or the recalibrated model) found no point
+    // of its own; nor does one whose point a run has started from.
+    if (g.best_iteration < 0 || g.parameters_log.size() == 0) continue;
+    if (std::find(points.begin(), points.end(), g.parameters_log) != points.end()) continue;
+    points.push_back(g.parameters_log);
     RecalibrationStart st = start_at_base(d, res, -1);
     st.at = g.parameters_log, st.at_model = g.label;
-    runs.push_back(
-        recalibrate(ev, st, res.base, folder / fmt::format("model0_from_model{}", m), control));
+    ModelGap run =
+        recalibrate(ev, st, res.base, folder / fmt::format("model0_from_model{}", m), control);
+    // A start point that lost rows is no start (its result is the base model's copy).
+    if (run.best_iteration >= 0) runs.push_back(std::move(run));
   }
   if (runs.size() == 1) return;
   std::size_t kept = 0;
   for (std::size_t k = 1; k < runs.size(); ++k)
     if (runs[k].chi2_t < runs[kept].chi2_t) kept = k;
   ModelGap best = std::move(runs[kept]);
-  best.starts.push_back({best.start, best.chi2, best.chi2_t, best.best_iteration});
+  best.starts = {{best.start, best.chi2, best.chi2_t, best.best_iteration}};
   for (std::size_t k = 0; k < runs.size(); ++k)
     if (k != kept)
       best.starts.push_back({runs[k].start, runs[k].chi2, runs[k].chi2_t, runs[k].best_iteration});

@@ -105,8 +105,10 @@ struct DiagnosisControl {
 DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& library,
                               const std::filesystem::path& out, const DiagnosisControl& control);
 
-/// Effect e (index in Diagnosis::effects) added to the model and recalibrated as stage 3 does,
-/// from the recalibrated model (res.confirmed.front()) into `folder` and from the base into
+/// Effect e (index in Diagnosis::effects) added to the model and recalibrated as stage 3
+/// recalibrates an effect model, from the recalibrated model (res.confirmed.front(): the one
+/// the verdict tested, which may have come from an effect model's point, where stage 3's effect
+/// models started at the recalibration from the base) into `folder` and from the base into
 /// `folder`/from_base, the lower χ²_t kept: what a user told the effect would run.
 ModelGap recalibrate_with(const Diagnosis& d, const material::Library& library,
                           const DiagnosisResult& res, int e, const std::filesystem::path& folder,

@@ -101,7 +101,9 @@ TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and th
     if (recal["starts"].empty()) {
       CHECK(recal["start"] == "base");
     } else {
-      REQUIRE(recal["starts"].size() == models.size());
+      // One from the base, one from each effect model that moved to a point of its own.
+      CHECK(recal["starts"].size() >= 2);
+      CHECK(recal["starts"].size() <= models.size());
       CHECK(recal["starts"][0]["start"] == recal["start"]);
       CHECK(recal["starts"][0]["chi2_t"].get<double>() == recal["chi2_t"].get<double>());
       int n_base = 0;
