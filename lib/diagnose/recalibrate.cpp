@@ -201,27 +201,22 @@ ModelGap recalibrate(const Evaluator& ev, const RecalibrationStart& start, const
 
   double radius = kStartRadius;
   int step = 0, retry = 0, last = d.iterations;
+  bool stepping = true;
   if (start.at.size() > 0) {
     // A given point: run first (step0) and stepped from however it compares with the model it
-    // came from, then iterations + 1 solved steps.
+    // came from, then iterations + 1 solved steps; a point that lost rows is not stepped from.
     if (start.at.size() != n_p || start.effect >= 0)
       throw std::logic_error("recalibrate: a start point is one of the base parameters alone");
     RunPoint p;
     ModelGap g = run_at(start.at, 0.0, "step0", fmt::format("{} (its start)", start.label), p);
-    if (!whole(g)) {
-      best.chi2_history = history;
-      best.jacobian = jacobian;
-      return best;
-    }
-    best = g, best.best_iteration = 0, best_x = start.at, best_point = p;
-    if (!linearise(0)) {
-      best.chi2_history = history;
-      best.jacobian = jacobian;
-      return best;
+    stepping = whole(g);
+    if (stepping) {
+      best = g, best.best_iteration = 0, best_x = start.at, best_point = p;
+      stepping = linearise(0);
     }
     step = 1, last = d.iterations + 1;
   }
-  for (;;) {
+  while (stepping) {
     Eigen::VectorXd delta = trust_region_step(lin.a, lin.r, radius, kFloor).delta;
     Eigen::VectorXd x;
     double s = 0.0;

@@ -51,6 +51,22 @@ RecalibrationStart start_at_recalibrated(const Diagnosis& d, const DiagnosisResu
   return st;
 }
 
+/// Of `runs`, the one with the lowest χ²_t (the first on a tie), with every run in its
+/// `starts`, the kept one first.
+ModelGap keep_lowest(std::vector<ModelGap> runs) {
+  std::size_t kept = 0;
+  for (std::size_t k = 1; k < runs.size(); ++k)
+    if (runs[k].chi2_t < runs[kept].chi2_t) kept = k;
+  std::vector<StartRun> starts{
+      {runs[kept].start, runs[kept].chi2, runs[kept].chi2_t, runs[kept].best_iteration}};
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    if (k != kept)
+      starts.push_back({runs[k].start, runs[k].chi2, runs[k].chi2_t, runs[k].best_iteration});
+  ModelGap best = std::move(runs[kept]);
+  best.starts = std::move(starts);
+  return best;
+}
+
 /// Effect e recalibrated from both starts (§23.5): from `recal` into `folder`, from the base
 /// into `from_base`; the lower χ²_t, the verdict's measure, is kept (the recalibrated start
 /// on a tie), with both runs in its `starts`. Where recalibration kept the base model the two
@@ -61,14 +77,11 @@ ModelGap recalibrate_effect(const Evaluator& ev, const Diagnosis& d, const Diagn
                             const DiagnosisControl& control) {
   if (recal.best_iteration < 0)
     return recalibrate(ev, start_at_base(d, res, e), res.base, folder, control);
-  ModelGap a = recalibrate(ev, start_at_recalibrated(d, res, e, recal), res.base, folder, control);
-  ModelGap b = recalibrate(ev, start_at_base(d, res, e), res.base, from_base, control);
-  const bool base_kept = b.chi2_t < a.chi2_t;
-  ModelGap& kept = base_kept ? b : a;
-  const ModelGap& other = base_kept ? a : b;
-  kept.starts = {{kept.start, kept.chi2, kept.chi2_t, kept.best_iteration},
-                 {other.start, other.chi2, other.chi2_t, other.best_iteration}};
-  return std::move(kept);
+  std::vector<ModelGap> runs;
+  runs.push_back(
+      recalibrate(ev, start_at_recalibrated(d, res, e, recal), res.base, folder, control));
+  runs.push_back(recalibrate(ev, start_at_base(d, res, e), res.base, from_base, control));
+  return keep_lowest(std::move(runs));
 }
 
 /// The recalibrated model (res.confirmed.front()) also recalibrated from each effect model's
@@ -86,7 +99,7 @@ void recalibrate_from_effects(const Evaluator& ev, const Diagnosis& d, Diagnosis
     const ModelGap& g = res.confirmed[m];
     // An effect model that kept its start (the base or the recalibrated model) found no point
     // of its own; nor does one whose point a run has started from.
-    if (g.best_iteration < 0 || g.parameters_log.size() == 0) continue;
+    if (g.best_iteration < 0) continue;
     if (std::find(points.begin(), points.end(), g.parameters_log) != points.end()) continue;
     points.push_back(g.parameters_log);
     RecalibrationStart st = start_at_base(d, res, -1);
@@ -96,16 +109,7 @@ void recalibrate_from_effects(const Evaluator& ev, const Diagnosis& d, Diagnosis
     // A start point that lost rows is no start (its result is the base model's copy).
     if (run.best_iteration >= 0) runs.push_back(std::move(run));
   }
-  if (runs.size() == 1) return;
-  std::size_t kept = 0;
-  for (std::size_t k = 1; k < runs.size(); ++k)
-    if (runs[k].chi2_t < runs[kept].chi2_t) kept = k;
-  ModelGap best = std::move(runs[kept]);
-  best.starts = {{best.start, best.chi2, best.chi2_t, best.best_iteration}};
-  for (std::size_t k = 0; k < runs.size(); ++k)
-    if (k != kept)
-      best.starts.push_back({runs[k].start, runs[k].chi2, runs[k].chi2_t, runs[k].best_iteration});
-  res.confirmed.front() = std::move(best);
+  if (runs.size() > 1) res.confirmed.front() = keep_lowest(std::move(runs));
 }
 
 }  // namespace
