@@ -1,6 +1,8 @@
 // stalk blind-test BLIND.yaml [--out DIR] [--workers N] [--check]: datasets made from truth
 // models with a known effect, diagnosed without their labels, and scored (lib/diagnose/blind.h);
 // an interrupted blind test resumes where it stopped.
+// stalk blind-score DIR... [--out DIR]: finished blind tests of one diagnosis scored as one
+// (lib/diagnose/blind_pool.h).
 #include <iostream>
 
 #include <fmt/format.h>
@@ -9,6 +11,7 @@
 #include "apps/inputs.h"
 #include "base/error.h"
 #include "diagnose/blind.h"
+#include "diagnose/blind_pool.h"
 #include "diagnose/blind_score.h"
 
 namespace stalk::apps {
@@ -58,7 +61,41 @@ void run_blind_command(BlindOptions& o) {
   std::cout << fmt::format("wrote {0}/report.md and score.json\n", out.string());
 }
 
+struct PoolOptions {
+  std::vector<std::string> folders;
+  std::string out;
+};
+
+void run_pool_command(const PoolOptions& o) {
+  std::vector<std::filesystem::path> folders(o.folders.begin(), o.folders.end());
+  const diagnose::BlindPool pool = diagnose::read_blind_pool(folders);
+  const std::filesystem::path out = o.out.empty() ? "out/" + pool.diagnosis + "_pool" : o.out;
+  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
+    throw base::InputError({"command line (--out " + out.string() + ")"}, "",
+                           "expected a folder for the output, found a file");
+  const diagnose::BlindScore score =
+      diagnose::score_blind_test(pool.targets, pool.labels, pool.outcomes);
+  diagnose::write_pool_report(pool, score, out);
+  for (const std::string& line : pool.shared)
+    std::cout << "warning: " << line << "\n";
+  std::cout << fmt::format("{} blind tests of diagnosis {}, {} datasets, pooled:\n{}\n",
+                           pool.sources.size(), pool.diagnosis, pool.labels.size(),
+                           diagnose::score_lines(pool.targets, score));
+  std::cout << fmt::format("wrote {0}/report.md and score.json\n", out.string());
+}
+
 }  // namespace
+
+void add_blind_score_command(CLI::App& app) {
+  auto options = std::make_shared<PoolOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "blind-score",
+      "Score finished blind tests of one diagnosis as one: their datasets pooled, every rate "
+      "with its 95 % interval");
+  cmd->add_option("folders", options->folders, "Folders of finished blind tests")->required();
+  cmd->add_option("--out,-o", options->out, "Output folder (default: out/<diagnosis name>_pool)");
+  cmd->callback([options] { run_pool_command(*options); });
+}
 
 void add_blind_test_command(CLI::App& app) {
   auto options = std::make_shared<BlindOptions>();

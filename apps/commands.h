@@ -14,5 +14,6 @@ void add_study_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_diagnose_command(CLI::App& app);
 void add_blind_test_command(CLI::App& app);
+void add_blind_score_command(CLI::App& app);
 
 }  // namespace stalk::apps

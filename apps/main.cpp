@@ -36,6 +36,7 @@ int run(int argc, char** argv) {
   apps::add_calibrate_command(app);
   apps::add_diagnose_command(app);
   apps::add_blind_test_command(app);
+  apps::add_blind_score_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -97,6 +98,12 @@ inline config::Document inline_document(const std::string& yaml) {
 
 inline specimen::Specimen build_document(const config::Document& doc) {
   return specimen::build(specimen::read_spec(doc, material::Library()));
+}
+
+/// A file's bytes ("" when it cannot be read).
+inline std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 /// The JSON document of a file the test requires.

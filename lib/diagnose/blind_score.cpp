@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <boost/math/distributions/beta.hpp>
 
 #include "io/atomic_file.h"
 
@@ -34,6 +35,14 @@ std::string percent(const Rate& r) {
   return r.total > 0 ? fmt::format("{:.0f} % ({}/{})", 100 * r.value(), r.hits, r.total) : "—";
 }
 
+/// "88 % (7/8; 95 % CI 47–100 %)", or "—" over no datasets.
+std::string percent_ci(const Rate& r) {
+  if (r.total == 0) return "—";
+  const Interval ci = clopper_pearson(r);
+  return fmt::format("{:.0f} % ({}/{}; 95 % CI {:.0f}–{:.0f} %)", 100 * r.value(), r.hits, r.total,
+                     100 * ci.low, 100 * ci.high);
+}
+
 /// One closure in percent, or "—" where there was no gap above the noise floor to close.
 std::string closure_cell(double closure) {
   return std::isfinite(closure) ? fmt::format("{:.0f} %", 100 * closure) : "—";
@@ -54,12 +63,26 @@ std::string strength_text(const BlindScore& s) {
 
 }  // namespace
 
-BlindScore score_blind_test(const BlindTest& b, const BlindResult& r) {
+Interval clopper_pearson(const Rate& r, double confidence) {
+  Interval ci;
+  if (r.total <= 0) return ci;
+  const double alpha = 1.0 - confidence;
+  const double x = r.hits, n = r.total;
+  if (r.hits > 0)
+    ci.low = boost::math::quantile(boost::math::beta_distribution<double>(x, n - x + 1), alpha / 2);
+  if (r.hits < r.total)
+    ci.high =
+        boost::math::quantile(boost::math::beta_distribution<double>(x + 1, n - x), 1 - alpha / 2);
+  return ci;
+}
+
+BlindScore score_blind_test(const Targets& targets, const std::vector<TruthLabel>& labels,
+                            const std::vector<BlindOutcome>& outcomes) {
   BlindScore s;
   std::vector<double> ratios, errors, linear_errors;
-  for (std::size_t k = 0; k < r.labels.size(); ++k) {
-    const TruthLabel& l = r.labels[k];
-    const BlindOutcome& o = r.outcomes[k];
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const TruthLabel& l = labels[k];
+    const BlindOutcome& o = outcomes[k];
     if (l.kind == "effect") {
       const bool first = !o.ranking.empty() && o.ranking.front() == l.effect;
       const auto end = o.ranking.begin() + std::min<std::ptrdiff_t>(3, o.ranking.size());
@@ -67,7 +90,7 @@ BlindScore score_blind_test(const BlindTest& b, const BlindResult& r) {
       add(s.top1_by_level[l.level], first);
       add(s.top3_by_level[l.level], three);
       add(s.named_by_level[l.level], o.named == l.effect);
-      if (l.level >= b.targets.min_level - 1e-9) {
+      if (l.level >= targets.min_level - 1e-9) {
         add(s.top1, first), add(s.top3, three), add(s.named, o.named == l.effect);
         if (o.oracle && o.oracle_closure > 0) ratios.push_back(o.closure / o.oracle_closure);
         if (o.oracle && l.strength > 0) {
@@ -89,9 +112,9 @@ BlindScore score_blind_test(const BlindTest& b, const BlindResult& r) {
   std::sort(s.truths.begin(), s.truths.end());
   std::sort(s.outcomes.begin(), s.outcomes.end());
   s.confusion.assign(s.truths.size(), std::vector<int>(s.outcomes.size(), 0));
-  for (std::size_t k = 0; k < r.labels.size(); ++k) {
-    const auto i = std::find(s.truths.begin(), s.truths.end(), truth_name(r.labels[k]));
-    const auto j = std::find(s.outcomes.begin(), s.outcomes.end(), outcome_name(r.outcomes[k]));
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const auto i = std::find(s.truths.begin(), s.truths.end(), truth_name(labels[k]));
+    const auto j = std::find(s.outcomes.begin(), s.outcomes.end(), outcome_name(outcomes[k]));
     ++s.confusion[static_cast<std::size_t>(i - s.truths.begin())]
                  [static_cast<std::size_t>(j - s.outcomes.begin())];
   }
@@ -101,17 +124,27 @@ BlindScore score_blind_test(const BlindTest& b, const BlindResult& r) {
   s.closure_ratio_median = median(ratios);
   s.strength_n = static_cast<int>(errors.size());
   s.strength_error = median(errors), s.linear_strength_error = median(linear_errors);
-  s.top1_met = s.top1.total > 0 && s.top1.value() >= b.targets.top1;
-  s.top3_met = s.top3.total > 0 && s.top3.value() >= b.targets.top3;
+  s.top1_met = s.top1.total > 0 && s.top1.value() >= targets.top1;
+  s.top3_met = s.top3.total > 0 && s.top3.value() >= targets.top3;
   s.null_met = s.null_false_positive.total > 0 &&
-               s.null_false_positive.value() <= b.targets.null_false_positive;
-  s.closure_met = s.closure_n > 0 && s.closure_ratio >= b.targets.closure_ratio;
+               s.null_false_positive.value() <= targets.null_false_positive;
+  s.closure_met = s.closure_n > 0 && s.closure_ratio >= targets.closure_ratio;
   return s;
 }
 
-nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindScore& s) {
+nlohmann::json targets_json(const Targets& t) {
+  return {{"min_level", t.min_level},
+          {"top1", t.top1},
+          {"top3", t.top3},
+          {"null_false_positive", t.null_false_positive},
+          {"closure_ratio", t.closure_ratio}};
+}
+
+nlohmann::json score_json(const BlindScore& s) {
   const auto rate = [](const Rate& x) {
-    return nlohmann::json{{"hits", x.hits}, {"total", x.total}, {"value", x.value()}};
+    const Interval ci = clopper_pearson(x);
+    return nlohmann::json{
+        {"hits", x.hits}, {"total", x.total}, {"value", x.value()}, {"ci95", {ci.low, ci.high}}};
   };
   const auto by_level = [&](const std::map<double, Rate>& m) {
     nlohmann::json j = nlohmann::json::array();
@@ -119,6 +152,29 @@ nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindS
       j.push_back({{"level", level}, {"rate", rate(x)}});
     return j;
   };
+  return {{"top1", rate(s.top1)},
+          {"top3", rate(s.top3)},
+          {"named", rate(s.named)},
+          {"top1_by_level", by_level(s.top1_by_level)},
+          {"top3_by_level", by_level(s.top3_by_level)},
+          {"named_by_level", by_level(s.named_by_level)},
+          {"null_false_positive", rate(s.null_false_positive)},
+          {"unexplained_recall", rate(s.unexplained)},
+          {"outside_named", rate(s.outside_named)},
+          {"closure_ratio", s.closure_ratio},
+          {"closure_ratio_median", s.closure_ratio_median},
+          {"closure_n", s.closure_n},
+          {"strength_error_median", s.strength_error},
+          {"linear_strength_error_median", s.linear_strength_error},
+          {"strength_n", s.strength_n},
+          {"met",
+           {{"top1", s.top1_met},
+            {"top3", s.top3_met},
+            {"null_false_positive", s.null_met},
+            {"closure_ratio", s.closure_met}}}};
+}
+
+nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindScore& s) {
   nlohmann::json datasets = nlohmann::json::array();
   for (std::size_t k = 0; k < r.labels.size(); ++k) {
     const TruthLabel& l = r.labels[k];
@@ -155,6 +211,7 @@ nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindS
                       {"strength", sc.strength},
                       {"clamped", sc.clamped}});
   return {{"name", b.name},
+          {"diagnosis", b.model.name},
           {"seed", b.seed},
           {"labels_sha256", r.sealed.hash},
           {"calibration",
@@ -163,58 +220,100 @@ nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindS
             {"chi2", r.calibration_chi2},
             {"n", r.calibration_n}}},
           {"scales", scales},
-          {"targets",
-           {{"min_level", b.targets.min_level},
-            {"top1", b.targets.top1},
-            {"top3", b.targets.top3},
-            {"null_false_positive", b.targets.null_false_positive},
-            {"closure_ratio", b.targets.closure_ratio}}},
-          {"score",
-           {{"top1", rate(s.top1)},
-            {"top3", rate(s.top3)},
-            {"named", rate(s.named)},
-            {"top1_by_level", by_level(s.top1_by_level)},
-            {"top3_by_level", by_level(s.top3_by_level)},
-            {"named_by_level", by_level(s.named_by_level)},
-            {"null_false_positive", rate(s.null_false_positive)},
-            {"unexplained_recall", rate(s.unexplained)},
-            {"outside_named", rate(s.outside_named)},
-            {"closure_ratio", s.closure_ratio},
-            {"closure_ratio_median", s.closure_ratio_median},
-            {"closure_n", s.closure_n},
-            {"strength_error_median", s.strength_error},
-            {"linear_strength_error_median", s.linear_strength_error},
-            {"strength_n", s.strength_n},
-            {"met",
-             {{"top1", s.top1_met},
-              {"top3", s.top3_met},
-              {"null_false_positive", s.null_met},
-              {"closure_ratio", s.closure_met}}}}},
+          {"targets", targets_json(b.targets)},
+          {"score", score_json(s)},
           {"confusion", {{"truths", s.truths}, {"outcomes", s.outcomes}, {"counts", s.confusion}}},
           {"datasets", datasets}};
 }
 
-std::string score_lines(const BlindTest& b, const BlindScore& s) {
+std::string score_lines(const Targets& targets, const BlindScore& s) {
   // A target with no dataset to score (a run of nulls alone has no effect dataset) is neither
   // met nor missed.
   const auto mark = [](int scored, bool met) {
     return scored == 0 ? "nothing to score" : met ? "met" : "NOT met";
   };
   std::string t;
-  t += fmt::format("  top-1 {} (target {:.0f} %, {})\n", percent(s.top1), 100 * b.targets.top1,
+  t += fmt::format("  top-1 {} (target {:.0f} %, {})\n", percent_ci(s.top1), 100 * targets.top1,
                    mark(s.top1.total, s.top1_met));
-  t += fmt::format("  top-3 {} (target {:.0f} %, {})\n", percent(s.top3), 100 * b.targets.top3,
+  t += fmt::format("  top-3 {} (target {:.0f} %, {})\n", percent_ci(s.top3), 100 * targets.top3,
                    mark(s.top3.total, s.top3_met));
-  t += fmt::format("  named by the verdict {}\n", percent(s.named));
+  t += fmt::format("  named by the verdict {}\n", percent_ci(s.named));
   t += fmt::format("  null false positives {} (target at most {:.0f} %, {})\n",
-                   percent(s.null_false_positive), 100 * b.targets.null_false_positive,
+                   percent_ci(s.null_false_positive), 100 * targets.null_false_positive,
                    mark(s.null_false_positive.total, s.null_met));
   t += fmt::format("  unexplained recall {}, outside truths named as an effect {}\n",
                    percent(s.unexplained), percent(s.outside_named));
   t += fmt::format("  closure over the oracle's {} (target {:.0f} %, {})\n", closure_text(s),
-                   100 * b.targets.closure_ratio, mark(s.closure_n, s.closure_met));
+                   100 * targets.closure_ratio, mark(s.closure_n, s.closure_met));
   t += fmt::format("  strength error, recalibrated (linear), median {}", strength_text(s));
   return t;
+}
+
+std::string score_markdown(const Targets& targets, const BlindScore& s) {
+  std::string md =
+      "## Score\n\nEach rate with its exact (Clopper–Pearson) 95 % interval.\n\n"
+      "| measure | value | target |\n|---|---|---|\n";
+  const auto row = [&](const std::string& what, const std::string& value, const std::string& t) {
+    md += fmt::format("| {} | {} | {} |\n", what, value, t);
+  };
+  const std::string at = fmt::format("effects at ≥ {:g} SD", targets.min_level);
+  row("top-1, " + at, percent_ci(s.top1), fmt::format("≥ {:.0f} %", 100 * targets.top1));
+  row("top-3, " + at, percent_ci(s.top3), fmt::format("≥ {:.0f} %", 100 * targets.top3));
+  row("named by the verdict, " + at, percent_ci(s.named), "");
+  row("null false positives", percent_ci(s.null_false_positive),
+      fmt::format("≤ {:.0f} %", 100 * targets.null_false_positive));
+  row("unexplained recall (outside truths)", percent_ci(s.unexplained), "");
+  row("outside truths named as an effect", percent_ci(s.outside_named), "");
+  row("closure over the oracle's, mean (median)", closure_text(s),
+      fmt::format("≥ {:.0f} %", 100 * targets.closure_ratio));
+  row("strength error, recalibrated (linear), median", strength_text(s), "");
+  md +=
+      "\nPer level (every effect dataset):\n\n| level (SD) | top-1 | top-3 | named "
+      "|\n|---|---|---|---|\n";
+  for (const auto& [level, x] : s.top1_by_level)
+    md += fmt::format("| {:.3g} | {} | {} | {} |\n", level, percent(x),
+                      percent(s.top3_by_level.at(level)), percent(s.named_by_level.at(level)));
+  md +=
+      "\n## Confusion matrix\n\nTruth (rows) against the verdict (the effect it names, or "
+      "its word).\n\n| truth |";
+  for (const std::string& c : s.outcomes)
+    md += fmt::format(" {} |", c);
+  md += "\n|---|";
+  for (std::size_t j = 0; j < s.outcomes.size(); ++j)
+    md += "---|";
+  md += "\n";
+  for (std::size_t i = 0; i < s.truths.size(); ++i) {
+    md += fmt::format("| {} |", s.truths[i]);
+    for (const int n : s.confusion[i])
+      md += n ? fmt::format(" {} |", n) : " · |";
+    md += "\n";
+  }
+  return md;
+}
+
+std::string datasets_markdown(const std::vector<TruthLabel>& labels,
+                              const std::vector<BlindOutcome>& outcomes,
+                              const std::vector<std::string>& reports) {
+  std::string md =
+      "\n## Datasets\n\n| id | truth | level (SD) | strength | ranking (first 3) | verdict | "
+      "χ² base → reported (n) | closure | oracle closure | oracle strength |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const TruthLabel& l = labels[k];
+    const BlindOutcome& o = outcomes[k];
+    const std::vector<std::string> top(
+        o.ranking.begin(), o.ranking.begin() + std::min<std::ptrdiff_t>(3, o.ranking.size()));
+    md += fmt::format(
+        "| [{0}]({12}) | {1} | {2} | {3} | {4} | {5} | {6:.1f} → {7:.1f} ({8}) "
+        "| {9} | {10} | {11} |\n",
+        l.id, truth_name(l),
+        l.kind == "null" ? "" : fmt::format("{:.3g}{}", l.level, l.clamped ? " (clamped)" : ""),
+        l.kind == "null" ? "" : fmt::format("{:.4g}", l.strength), fmt::join(top, ", "),
+        o.named.empty() ? o.verdict : o.verdict + ": " + o.named, o.chi2_base, o.chi2_final, o.n,
+        closure_cell(o.closure), o.oracle ? closure_cell(o.oracle_closure) : "",
+        o.oracle ? fmt::format("{:.4g}", o.oracle_strength) : "", reports[k]);
+  }
+  return md;
 }
 
 void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindScore& s,
@@ -244,27 +343,7 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
       "([report](calibration/report.md)); every diagnosis starts from it (load case 1: `{}`).\n\n",
       r.calibration_chi2_base, r.calibration_chi2, r.calibration_n,
       r.calibrated.empty() ? "" : fmt::format("{}", fmt::join(r.calibrated.front(), "`, `")));
-  md += "## Score\n\n| measure | value | target |\n|---|---|---|\n";
-  const auto row = [&](const std::string& what, const std::string& value, const std::string& t) {
-    md += fmt::format("| {} | {} | {} |\n", what, value, t);
-  };
-  const std::string at = fmt::format("effects at ≥ {:g} SD", b.targets.min_level);
-  row("top-1, " + at, percent(s.top1), fmt::format("≥ {:.0f} %", 100 * b.targets.top1));
-  row("top-3, " + at, percent(s.top3), fmt::format("≥ {:.0f} %", 100 * b.targets.top3));
-  row("named by the verdict, " + at, percent(s.named), "");
-  row("null false positives", percent(s.null_false_positive),
-      fmt::format("≤ {:.0f} %", 100 * b.targets.null_false_positive));
-  row("unexplained recall (outside truths)", percent(s.unexplained), "");
-  row("outside truths named as an effect", percent(s.outside_named), "");
-  row("closure over the oracle's, mean (median)", closure_text(s),
-      fmt::format("≥ {:.0f} %", 100 * b.targets.closure_ratio));
-  row("strength error, recalibrated (linear), median", strength_text(s), "");
-  md +=
-      "\nPer level (every effect dataset):\n\n| level (SD) | top-1 | top-3 | named "
-      "|\n|---|---|---|---|\n";
-  for (const auto& [level, x] : s.top1_by_level)
-    md += fmt::format("| {:.3g} | {} | {} | {} |\n", level, percent(x),
-                      percent(s.top3_by_level.at(level)), percent(s.named_by_level.at(level)));
+  md += score_markdown(b.targets, s);
   md +=
       "\n## Strengths\n\nA level counts what recalibration cannot absorb: the nominal truth "
       "model's change of the compared rows, each in its replicate SD (the null specimens'), "
@@ -282,40 +361,10 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
     md += fmt::format("| {} | {:.4g} | {} | {} |\n", sc.effect, sc.per_sd, sc.row,
                       fmt::join(per, "; "));
   }
-  md +=
-      "\n## Confusion matrix\n\nTruth (rows) against the verdict (the effect it names, or "
-      "its word).\n\n| truth |";
-  for (const std::string& c : s.outcomes)
-    md += fmt::format(" {} |", c);
-  md += "\n|---|";
-  for (std::size_t j = 0; j < s.outcomes.size(); ++j)
-    md += "---|";
-  md += "\n";
-  for (std::size_t i = 0; i < s.truths.size(); ++i) {
-    md += fmt::format("| {} |", s.truths[i]);
-    for (const int n : s.confusion[i])
-      md += n ? fmt::format(" {} |", n) : " · |";
-    md += "\n";
-  }
-  md +=
-      "\n## Datasets\n\n| id | truth | level (SD) | strength | ranking (first 3) | verdict | "
-      "χ² base → reported (n) | closure | oracle closure | oracle strength |\n"
-      "|---|---|---|---|---|---|---|---|---|---|\n";
-  for (std::size_t k = 0; k < r.labels.size(); ++k) {
-    const TruthLabel& l = r.labels[k];
-    const BlindOutcome& o = r.outcomes[k];
-    const std::vector<std::string> top(
-        o.ranking.begin(), o.ranking.begin() + std::min<std::ptrdiff_t>(3, o.ranking.size()));
-    md += fmt::format(
-        "| [{0}](diagnoses/{0}/report.md) | {1} | {2} | {3} | {4} | {5} | {6:.1f} → {7:.1f} ({8}) "
-        "| {9} | {10} | {11} |\n",
-        l.id, truth_name(l),
-        l.kind == "null" ? "" : fmt::format("{:.3g}{}", l.level, l.clamped ? " (clamped)" : ""),
-        l.kind == "null" ? "" : fmt::format("{:.4g}", l.strength), fmt::join(top, ", "),
-        o.named.empty() ? o.verdict : o.verdict + ": " + o.named, o.chi2_base, o.chi2_final, o.n,
-        closure_cell(o.closure), o.oracle ? closure_cell(o.oracle_closure) : "",
-        o.oracle ? fmt::format("{:.4g}", o.oracle_strength) : "");
-  }
+  std::vector<std::string> reports;
+  for (const TruthLabel& l : r.labels)
+    reports.push_back("diagnoses/" + l.id + "/report.md");
+  md += datasets_markdown(r.labels, r.outcomes, reports);
   std::filesystem::create_directories(out);
   io::write_atomic(out / "report.md", md);
   io::write_atomic(out / "score.json", blind_json(b, r, s).dump(2) + "\n");

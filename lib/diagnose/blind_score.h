@@ -10,7 +10,9 @@
 //   strength error |s − s_true|/s_true of the oracle's recalibrated strength and of the
 //                  attribution's linear ŝ, median over the same datasets
 // The confusion matrix counts each truth (effect, none, outside effect) against the verdict's
-// outcome (the effect named, or consistent, unexplained, undetermined).
+// outcome (the effect named, or consistent, unexplained, undetermined). Every rate carries its
+// exact (Clopper–Pearson) 95 % interval: with a handful of datasets a rate's point value says
+// little about whether its target is met.
 #pragma once
 
 #include <filesystem>
@@ -29,6 +31,14 @@ struct Rate {
   double value() const { return total > 0 ? static_cast<double>(hits) / total : 0.0; }
 };
 
+/// The exact two-sided interval (Clopper & Pearson 1934, Biometrika 26: 404–413) of a rate at
+/// `confidence`: p_lo = B⁻¹(α/2; x, n − x + 1) (0 for x = 0), p_hi = B⁻¹(1 − α/2; x + 1, n − x)
+/// (1 for x = n), α = 1 − confidence, B⁻¹ the beta quantile; [0, 1] over no datasets.
+struct Interval {
+  double low = 0.0, high = 1.0;
+};
+Interval clopper_pearson(const Rate& r, double confidence = 0.95);
+
 struct BlindScore {
   Rate top1, top3, named, null_false_positive, unexplained, outside_named;
   std::map<double, Rate> top1_by_level, top3_by_level, named_by_level;
@@ -42,15 +52,35 @@ struct BlindScore {
   bool all_met() const { return top1_met && top3_met && null_met && closure_met; }
 };
 
-BlindScore score_blind_test(const BlindTest& b, const BlindResult& r);
+/// The score of `outcomes` (in the order of `labels`) against `targets`.
+BlindScore score_blind_test(const Targets& targets, const std::vector<TruthLabel>& labels,
+                            const std::vector<BlindOutcome>& outcomes);
+inline BlindScore score_blind_test(const BlindTest& b, const BlindResult& r) {
+  return score_blind_test(b.targets, r.labels, r.outcomes);
+}
 
 nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindScore& s);
+
+/// score.json's "targets" and "score" (every rate with its interval).
+nlohmann::json targets_json(const Targets& t);
+nlohmann::json score_json(const BlindScore& s);
+
+/// report.md's sections "Score" (with the intervals), per level and "Confusion matrix".
+std::string score_markdown(const Targets& t, const BlindScore& s);
 
 /// Writes report.md and score.json into `out`.
 void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindScore& s,
                         const std::filesystem::path& out);
 
+/// report.md's section "Datasets": one row per dataset, its id linked to `reports`[k].
+std::string datasets_markdown(const std::vector<TruthLabel>& labels,
+                              const std::vector<BlindOutcome>& outcomes,
+                              const std::vector<std::string>& reports);
+
 /// The score in a few lines, for the terminal.
-std::string score_lines(const BlindTest& b, const BlindScore& s);
+std::string score_lines(const Targets& t, const BlindScore& s);
+inline std::string score_lines(const BlindTest& b, const BlindScore& s) {
+  return score_lines(b.targets, s);
+}
 
 }  // namespace stalk::diagnose

@@ -9,7 +9,8 @@
 // (docs/validation.md).
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
+
+#include <sys/wait.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -20,13 +21,6 @@
 
 namespace stalk::test {
 namespace {
-
-std::string file_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and the compliance",
           "[blind][slow]") {
@@ -161,6 +155,26 @@ TEST_CASE("a small blind test: sealed labels, a calibrated base, the null and th
     }
   }
   CHECK(score["score"]["null_false_positive"]["hits"] == 0);
+
+  // `stalk blind-score` of the one blind test gives its score; a copy of it pooled beside it
+  // would count each dataset twice and is refused (exit 2), and nothing is written.
+  const std::string pool =
+      fmt::format("{} blind-score {} --out {} > {} 2>&1", STALK_BINARY, run.string(),
+                  (out / "pool").string(), (out / "pool.txt").string());
+  REQUIRE(std::system(pool.c_str()) == 0);
+  const nlohmann::json pooled = read_json(out / "pool" / "score.json");
+  CHECK(pooled["diagnosis"] == score["diagnosis"]);
+  CHECK(pooled["score"] == score["score"]);
+  std::filesystem::create_directories(out / "copy");
+  for (const char* f : {"labels.json", "labels.sha256", "score.json"})
+    std::filesystem::copy_file(run / f, out / "copy" / f);
+  const std::string twice =
+      fmt::format("{} blind-score {} {} --out {} > {} 2>&1", STALK_BINARY, run.string(),
+                  (out / "copy").string(), (out / "twice").string(), (out / "twice.txt").string());
+  CHECK(WEXITSTATUS(std::system(twice.c_str())) == 2);
+  CHECK(file_text(out / "twice.txt").find("a copy would count its datasets twice") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(out / "twice"));
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 // The same YAML always gives the same specimen, bit for bit (DESIGN §4).
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include "io/vtk_specimen.h"
 #include "support.h"
@@ -13,13 +12,6 @@ namespace {
 template <class T>
 bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace
@@ -49,6 +41,6 @@ TEST_CASE("building twice gives identical columns and identical files", "[regres
   io::write_specimen_vtk(b, root / "b");
   for (const char* f : {"particles.vtp", "bonds.vtp", "specimen.pvd"}) {
     INFO(f);
-    CHECK(slurp(root / "a" / f) == slurp(root / "b" / f));
+    CHECK(test::file_text(root / "a" / f) == test::file_text(root / "b" / f));
   }
 }

@@ -182,6 +182,49 @@ TEST_CASE("the score of outcomes counted by hand", "[blind]") {
         std::vector<std::vector<int>>{{1, 1, 0, 0}, {0, 0, 1, 1}, {1, 0, 1, 0}, {0, 0, 0, 1}});
 }
 
+/// P(X ≤ x) of the binomial (n, p), summed term by term.
+double binomial_cdf(int x, int n, double p) {
+  double sum = 0.0;
+  for (int k = 0; k <= x; ++k)
+    sum += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) +
+                    k * std::log(p) + (n - k) * std::log1p(-p));
+  return sum;
+}
+
+TEST_CASE("a rate's exact interval has the Clopper–Pearson bounds", "[blind]") {
+  // At the ends the beta quantiles have closed forms: 0 of n gives [0, 1 − (α/2)^(1/n)], n of n
+  // [(α/2)^(1/n), 1], 1 of n a lower bound 1 − (1 − α/2)^(1/n) and n − 1 of n an upper bound
+  // (1 − α/2)^(1/n).
+  const double a2 = 0.025;
+  for (const int n : {1, 2, 6, 30}) {
+    const Interval none = clopper_pearson({0, n});
+    CHECK(none.low == 0.0);
+    STALK_CHECK_REL(none.high, 1 - std::pow(a2, 1.0 / n), 1e-12);
+    const Interval all = clopper_pearson({n, n});
+    STALK_CHECK_REL(all.low, std::pow(a2, 1.0 / n), 1e-12);
+    CHECK(all.high == 1.0);
+    if (n == 1) continue;
+    STALK_CHECK_REL(clopper_pearson({1, n}).low, 1 - std::pow(1 - a2, 1.0 / n), 1e-12);
+    STALK_CHECK_REL(clopper_pearson({n - 1, n}).high, std::pow(1 - a2, 1.0 / n), 1e-12);
+  }
+  // Inside, each bound is the p at which the binomial tail beyond the count is α/2:
+  // P(X ≥ x | p_lo) = P(X ≤ x | p_hi) = α/2.
+  for (const Rate r : {Rate{2, 30}, Rate{7, 8}, Rate{2, 6}, Rate{13, 25}}) {
+    const Interval ci = clopper_pearson(r);
+    CHECK(1 - binomial_cdf(r.hits - 1, r.total, ci.low) == Approx(a2).epsilon(1e-9));
+    CHECK(binomial_cdf(r.hits, r.total, ci.high) == Approx(a2).epsilon(1e-9));
+    CHECK(ci.low < r.value());
+    CHECK(ci.high > r.value());
+  }
+  // 7 of 8: 47.35–99.68 %, as tables of the exact interval give it (the upper bound is
+  // 0.975^(1/8), the beta quantile's closed form for n − 1 of n).
+  CHECK(clopper_pearson({7, 8}).low == Approx(0.4735).margin(1e-4));
+  CHECK(clopper_pearson({7, 8}).high == Approx(0.9968).margin(1e-4));
+  // No datasets: the whole range.
+  CHECK(clopper_pearson({0, 0}).low == 0.0);
+  CHECK(clopper_pearson({0, 0}).high == 1.0);
+}
+
 TEST_CASE("a truth specimen's bow scatters about the model's, mirrored and capped", "[blind]") {
   const double e0 = 0.5e-3, sd = 0.2e-3;
   CHECK(specimen_bow(e0, sd, 0.0) == e0);
@@ -208,7 +251,8 @@ TEST_CASE("a blind test of nulls alone scores no effect target as missed", "[bli
   const std::string lines = score_lines(b, s);
   CHECK(lines.find("NOT met") == std::string::npos);
   CHECK(lines.find("top-1 — (target 80 %, nothing to score)") != std::string::npos);
-  CHECK(lines.find("null false positives 0 % (0/2) (target at most 10 %, met)") !=
+  // 0 of 2 has the exact interval [0, 1 − 0.025^(1/2)] = [0, 84 %].
+  CHECK(lines.find("null false positives 0 % (0/2; 95 % CI 0–84 %) (target at most 10 %, met)") !=
         std::string::npos);
   CHECK(lines.find("closure over the oracle's — (target 70 %, nothing to score)") !=
         std::string::npos);

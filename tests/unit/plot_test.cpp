@@ -13,13 +13,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using stalk::test::file_text;
+
 bool has_gnuplot() {
   return std::system("command -v gnuplot > /dev/null 2>&1") == 0;
-}
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // A shear-like curve: a rise to `peak` N at 2 mm, bonds breaking, a fall to a third.
@@ -48,9 +45,9 @@ void check_drawn(const loadcase::PlotOutcome& out, const fs::path& folder,
   INFO(out.warning);
   REQUIRE(out.is_drawn);
   CHECK(out.warning.empty());
-  const std::string png = read_text(folder / (name + ".png"));
+  const std::string png = file_text(folder / (name + ".png"));
   CHECK(png.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
-  const std::string svg = read_text(folder / (name + ".svg"));
+  const std::string svg = file_text(folder / (name + ".svg"));
   CHECK(svg.find("<svg") != std::string::npos);
   CHECK(svg.find("</svg>") != std::string::npos);
   CHECK_FALSE(has_temporaries(folder));
@@ -70,7 +67,7 @@ TEST_CASE("the curve plot: a script beside the data, drawn in a folder with odd 
   plot.stem_diameter = 8e-3;
   const auto out = loadcase::plot_curve(folder, plot);
   CHECK(out.script == folder / "curve.gp");
-  const std::string gp = read_text(out.script);
+  const std::string gp = file_text(out.script);
   CHECK(gp.find("set title 'it''s \"shear\"''; system(''touch injected'') # second line'") !=
         std::string::npos);
   CHECK(gp.find("set output 'curve.png'.tmp_suffix") != std::string::npos);
@@ -111,7 +108,7 @@ TEST_CASE("a failing gnuplot leaves no drawing, half or whole", "[plot]") {
     CHECK_FALSE(has_temporaries(folder));
   }
   // Without a broken column there is no right axis.
-  CHECK(read_text(out.script).find("y2") == std::string::npos);
+  CHECK(file_text(out.script).find("y2") == std::string::npos);
 }
 
 TEST_CASE("a curve.csv that is missing or lacks the force column is an error", "[plot]") {
@@ -135,7 +132,7 @@ TEST_CASE("the rate-study plot overlays several curves with a legend", "[plot]")
   }
   const auto out = loadcase::plot_rate_study(folder, plot);
   CHECK(out.script == folder / "rate.gp");
-  const std::string gp = read_text(out.script);
+  const std::string gp = file_text(out.script);
   CHECK(gp.find("'./rate_v2/curve.csv' using") != std::string::npos);
   CHECK(gp.find("'./<rate_v4/curve.csv' using") != std::string::npos);
   CHECK(gp.find("title '100 mm/min'") != std::string::npos);

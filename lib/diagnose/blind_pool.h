@@ -1,0 +1,53 @@
+// Several finished blind tests of one diagnosis scored as one (docs/theory.md §24.5): each
+// folder's sealed labels, checked against its labels.sha256 and its score.json, and the
+// outcomes score.json records, pooled into one set of datasets and scored as a blind test
+// scores its own. A blind test draws its calibration specimens and each dataset's specimens
+// from its seed, so blind tests of different seeds are independent samples and the pool's
+// intervals are the narrower for them; sources that share a seed share their calibration and
+// the draws of datasets at the same place in their lists, which the pool reports.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "diagnose/blind.h"
+#include "diagnose/blind_score.h"
+
+namespace stalk::diagnose {
+
+/// One blind test of the pool, as its score.json gives it.
+struct PoolSource {
+  std::filesystem::path folder;
+  std::string name;  ///< the blind test's
+  std::uint64_t seed = 0;
+  std::string hash;  ///< labels.sha256
+  std::vector<TruthLabel> labels;
+  std::vector<BlindOutcome> outcomes;  ///< in the labels' order
+  BlindScore score;                    ///< of this blind test alone
+};
+
+struct BlindPool {
+  std::string diagnosis;  ///< the diagnosis every source ran
+  Targets targets;        ///< the same in every source
+  std::vector<PoolSource> sources;
+  /// Every source's datasets in the order given, each id prefixed by its source's number
+  /// ("2/D07").
+  std::vector<TruthLabel> labels;
+  std::vector<BlindOutcome> outcomes;
+  /// One line per pair of sources whose seeds, or datasets' seeds, are the same: their datasets
+  /// are not independent.
+  std::vector<std::string> shared;
+};
+
+/// Reads the finished blind tests in `folders`: base::InputError (exit 2) for a folder without
+/// score.json, labels that no longer match their seal, a dataset of the labels that score.json
+/// lacks, a folder or its sealed labels given twice, or sources of different diagnoses or targets.
+BlindPool read_blind_pool(const std::vector<std::filesystem::path>& folders);
+
+/// Writes report.md (the sources, the pooled score, every dataset) and score.json into `out`.
+void write_pool_report(const BlindPool& pool, const BlindScore& s,
+                       const std::filesystem::path& out);
+
+}  // namespace stalk::diagnose

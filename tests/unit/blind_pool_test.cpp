@@ -1,0 +1,188 @@
+// Finished blind tests pooled: two hand-made folders of sealed labels and the score.json their
+// report writes, scored as one and counted by hand, and every kind of bad pool refused.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "base/error.h"
+#include "base/sha256.h"
+#include "diagnose/blind_pool.h"
+#include "diagnose/blind_score.h"
+#include "support.h"
+
+namespace stalk::test {
+namespace {
+
+using namespace stalk::diagnose;
+namespace fs = std::filesystem;
+
+struct Set {
+  std::vector<TruthLabel> labels;
+  std::vector<BlindOutcome> outcomes;
+  void add(std::string kind, std::string effect, double level, std::string first, std::string named,
+           double closure, double oracle_closure) {
+    TruthLabel l;
+    l.id = "D" + std::to_string(labels.size() + 1);
+    l.kind = std::move(kind), l.effect = std::move(effect), l.level = level;
+    l.strength = level > 0 ? 1.0 : 0.0;
+    labels.push_back(l);
+    BlindOutcome o;
+    o.id = l.id, o.ranking = {first, "x", "y"};
+    o.verdict = named.empty() ? "consistent" : "explained", o.named = std::move(named);
+    o.closure = closure, o.oracle = l.kind == "effect", o.oracle_closure = oracle_closure;
+    o.oracle_strength = 1.2, o.linear_strength = 0.9;
+    outcomes.push_back(o);
+  }
+};
+
+/// A finished blind test's folder: labels.json and its seal as the blind test writes them, and
+/// its report.
+void write_folder(const fs::path& dir, const std::string& diagnosis, std::uint64_t seed,
+                  const Set& set, Targets targets = {}) {
+  fs::create_directories(dir);
+  nlohmann::json labels = nlohmann::json::array();
+  for (const TruthLabel& l : set.labels)
+    labels.push_back({{"id", l.id},
+                      {"kind", l.kind},
+                      {"effect", l.effect},
+                      {"level", l.level},
+                      {"strength", l.strength},
+                      {"clamped", l.clamped},
+                      {"seed", seed * 100 + l.seed}});
+  const std::string text = labels.dump(2) + "\n";
+  std::ofstream(dir / "labels.json") << text;
+  const std::string hash = base::sha256_hex(text);
+  std::ofstream(dir / "labels.sha256") << hash << "  labels.json\n";
+  BlindTest b;
+  b.name = "blind_" + std::to_string(seed), b.model.name = diagnosis, b.seed = seed;
+  b.targets = targets;
+  BlindResult r;
+  r.sealed.hash = hash, r.labels = set.labels, r.outcomes = set.outcomes;
+  write_blind_report(b, r, score_blind_test(b, r), dir);
+}
+
+/// The message of the InputError `f` throws ("" when it throws none).
+template <class F>
+std::string input_error(F f) {
+  try {
+    f();
+  } catch (const base::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_CASE("finished blind tests pool into one score counted by hand", "[blind]") {
+  const fs::path dir = fresh_folder("blind_pool");
+  Set a, b;
+  a.add("effect", "e", 2, "e", "e", 0.8, 1.0);  // top-1, named, closure ratio 0.8
+  a.add("effect", "e", 4, "x", "", 0.0, 0.5);   // missed: ratio 0
+  a.add("null", "", 0, "e", "e", 1.0, 0.0);     // a false positive
+  a.add("null", "", 0, "e", "", 1.0, 0.0);
+  b.add("effect", "f", 2, "f", "f", 0.9, 0.9);  // ratio 1
+  b.add("effect", "f", 1, "x", "", 0.0, 0.5);   // below min_level: not in the targets
+  b.add("null", "", 0, "x", "", 1.0, 0.0);
+  b.add("null", "", 0, "x", "", 1.0, 0.0);
+  b.add("null", "", 0, "x", "", 1.0, 0.0);
+  write_folder(dir / "a", "diag", 1, a);
+  write_folder(dir / "b", "diag", 2, b);
+
+  const BlindPool pool = read_blind_pool({dir / "a", dir / "b"});
+  CHECK(pool.diagnosis == "diag");
+  REQUIRE(pool.sources.size() == 2);
+  REQUIRE(pool.labels.size() == 9);
+  CHECK(pool.labels[0].id == "1/D1");
+  CHECK(pool.labels[4].id == "2/D1");
+  CHECK(pool.outcomes[4].id == "2/D1");
+  CHECK(pool.outcomes[4].named == "f");
+  CHECK(pool.shared.empty());
+  // Each source's own score, and the pool's.
+  CHECK(pool.sources[0].score.top1.hits == 1);
+  CHECK(pool.sources[0].score.top1.total == 2);
+  CHECK(pool.sources[1].score.null_false_positive.total == 3);
+  const BlindScore s = score_blind_test(pool.targets, pool.labels, pool.outcomes);
+  CHECK(s.top1.hits == 2);
+  CHECK(s.top1.total == 3);
+  CHECK(s.named.hits == 2);
+  CHECK(s.null_false_positive.hits == 1);
+  CHECK(s.null_false_positive.total == 5);
+  CHECK(s.top1_by_level.at(1.0).total == 1);
+  // Closure ratios 0.8, 0 and 1 over the three at 2 SD or more.
+  CHECK(s.closure_n == 3);
+  STALK_CHECK_REL(s.closure_ratio, 0.6, 1e-12);
+
+  write_pool_report(pool, s, dir / "pool");
+  const nlohmann::json j = read_json(dir / "pool" / "score.json");
+  CHECK(j["diagnosis"] == "diag");
+  CHECK(j["sources"].size() == 2);
+  CHECK(j["sources"][1]["seed"] == 2);
+  CHECK(j["score"]["null_false_positive"]["hits"] == 1);
+  CHECK(j["score"]["null_false_positive"]["total"] == 5);
+  const Interval ci = clopper_pearson({1, 5});
+  CHECK(j["score"]["null_false_positive"]["ci95"][0].get<double>() == ci.low);
+  CHECK(j["score"]["null_false_positive"]["ci95"][1].get<double>() == ci.high);
+  const std::string md = file_text(dir / "pool" / "report.md");
+  CHECK(md.find("20 % (1/5; 95 % CI 1–72 %)") != std::string::npos);
+  CHECK(md.find("[2/D1](../b/diagnoses/D1/report.md)") != std::string::npos);
+  CHECK(md.find("(../a/report.md) | blind_1 | 1 |") != std::string::npos);
+  CHECK(md.find("No two of these share a seed") != std::string::npos);
+
+  // A blind test of the same seed shares the calibration and the datasets' draws: reported.
+  write_folder(dir / "c", "diag", 1, b);
+  const BlindPool same = read_blind_pool({dir / "a", dir / "b", dir / "c"});
+  REQUIRE(same.shared.size() == 1);
+  CHECK(same.shared[0].find("blind tests 1 and 3") != std::string::npos);
+  CHECK(same.shared[0].find("share seed 1, so their calibration, and the specimen draws of 5 "
+                            "datasets") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a pool refuses what it cannot score as one", "[blind]") {
+  const fs::path dir = fresh_folder("blind_pool_bad");
+  Set a;
+  a.add("effect", "e", 2, "e", "e", 0.8, 1.0);
+  a.add("null", "", 0, "e", "", 1.0, 0.0);
+  write_folder(dir / "a", "diag", 1, a);
+  write_folder(dir / "other", "another", 2, a);
+  Targets strict;
+  strict.top1 = 0.9;
+  write_folder(dir / "strict", "diag", 3, a, strict);
+
+  const auto pool = [&](std::vector<fs::path> folders) {
+    return input_error([&] { read_blind_pool(folders); });
+  };
+  CHECK(pool({dir / "missing"}).find("expected the folder of a finished blind test") !=
+        std::string::npos);
+  CHECK(pool({dir / "a", dir / "other"}).find("'diagnosis': expected the diagnosis of") !=
+        std::string::npos);
+  CHECK(pool({dir / "a", dir / "strict"}).find("'targets'") != std::string::npos);
+  CHECK(pool({dir / "a", dir / "a"}).find("found this folder twice") != std::string::npos);
+  fs::copy(dir / "a", dir / "copy");
+  CHECK(pool({dir / "a", dir / "copy"}).find("a copy would count its datasets twice") !=
+        std::string::npos);
+
+  // Labels changed after the seal.
+  std::string labels = file_text(dir / "copy" / "labels.json");
+  labels.replace(labels.find("\"null\""), 6, "\"effect\"");
+  std::ofstream(dir / "copy" / "labels.json") << labels;
+  CHECK(pool({dir / "copy"}).find("the labels have changed") != std::string::npos);
+
+  // A score.json that lacks a dataset of the labels, and one written before the diagnosis'
+  // name was recorded.
+  nlohmann::json j = read_json(dir / "a" / "score.json");
+  j["datasets"].erase(1);
+  std::ofstream(dir / "a" / "score.json") << j.dump();
+  CHECK(pool({dir / "a"}).find("expected an outcome for dataset D2") != std::string::npos);
+  j = read_json(dir / "other" / "score.json");
+  j.erase("diagnosis");
+  std::ofstream(dir / "other" / "score.json") << j.dump();
+  CHECK(pool({dir / "other"}).find("'diagnosis': expected this key") != std::string::npos);
+  fs::remove(dir / "strict" / "score.json");
+  CHECK(pool({dir / "strict"}).find("no such file") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace stalk::test
