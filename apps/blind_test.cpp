@@ -66,18 +66,33 @@ struct PoolOptions {
   std::string out;
 };
 
+/// The pool's output folder may not be a blind test's, one of those pooled among them (its
+/// report and score would be lost), nor lie under a file.
+void check_pool_out(const std::filesystem::path& out) {
+  namespace fs = std::filesystem;
+  const base::SourceLocation where{"command line (--out " + out.string() + ")"};
+  for (fs::path p = fs::absolute(out); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p) && !fs::is_directory(p))
+      throw base::InputError(where, "",
+                             "expected a folder for the output, found the file " + p.string());
+    if (fs::exists(p) || p == p.parent_path()) break;
+  }
+  if (fs::exists(out / "labels.json"))
+    throw base::InputError(where, "",
+                           "expected a folder of its own for the pool, found a blind test's "
+                           "folder (its report.md and score.json would be replaced)");
+}
+
 void run_pool_command(const PoolOptions& o) {
   std::vector<std::filesystem::path> folders(o.folders.begin(), o.folders.end());
   const diagnose::BlindPool pool = diagnose::read_blind_pool(folders);
   const std::filesystem::path out = o.out.empty() ? "out/" + pool.diagnosis + "_pool" : o.out;
-  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
-    throw base::InputError({"command line (--out " + out.string() + ")"}, "",
-                           "expected a folder for the output, found a file");
+  check_pool_out(out);
   const diagnose::BlindScore score =
       diagnose::score_blind_test(pool.targets, pool.labels, pool.outcomes);
   diagnose::write_pool_report(pool, score, out);
   for (const std::string& line : pool.shared)
-    std::cout << "warning: " << line << "\n";
+    std::cerr << "warning: " << line << "\n";
   std::cout << fmt::format("{} blind tests of diagnosis {}, {} datasets, pooled:\n{}\n",
                            pool.sources.size(), pool.diagnosis, pool.labels.size(),
                            diagnose::score_lines(pool.targets, score));

@@ -1,16 +1,18 @@
 #include "diagnose/blind_pool.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <map>
+#include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
-#include "io/atomic_file.h"
 
 namespace stalk::diagnose {
 namespace {
@@ -23,11 +25,12 @@ using nlohmann::json;
 }
 
 json read_json(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
+  if (!fs::is_regular_file(file))
     fail(file, "",
          "expected the score of a finished blind test: no such file (run `stalk blind-test` "
          "into the folder first)");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) fail(file, "", "expected a readable file: it cannot be opened");
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   try {
     return json::parse(text);
@@ -36,102 +39,152 @@ json read_json(const fs::path& file) {
   }
 }
 
-/// The member `key` of `j`: an InputError naming `path`.`key` when it is missing.
-const json& member(const json& j, const std::string& key, const fs::path& file,
-                   const std::string& path) {
-  const std::string at = path.empty() ? key : path + "." + key;
-  if (!j.is_object() || !j.contains(key))
-    fail(file, at,
-         "expected this key (a score.json of an older version: run `stalk blind-test` "
-         "into the folder again, which rewrites it without running anything)");
-  return j.at(key);
-}
+/// score.json's values, each checked for its type: an InputError names the file, the key's
+/// path ("datasets[3].oracle.chi2") and what was expected and found.
+struct ScoreReader {
+  fs::path file;
 
-/// A number, NaN where score.json has null (a closure with no gap to close).
-double number(const json& j, const std::string& key, const fs::path& file,
-              const std::string& path) {
-  const json& v = member(j, key, file, path);
-  if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
-  if (!v.is_number()) fail(file, path + "." + key, "expected a number, found " + v.dump());
-  return v.get<double>();
-}
+  static std::string at(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  [[noreturn]] void wrong(const std::string& key, const std::string& expected,
+                          const json& found) const {
+    fail(file, key, fmt::format("expected {}, found {}", expected, found.dump()));
+  }
+  const json& member(const json& j, const std::string& path, const std::string& key) const {
+    if (!j.is_object()) wrong(path.empty() ? "(top level)" : path, "an object", j);
+    if (!j.contains(key))
+      fail(file, at(path, key),
+           "expected this key (a score.json of an older version: run `stalk blind-test` into "
+           "the folder again, which rewrites it without running anything)");
+    return j.at(key);
+  }
+  const json& object(const json& j, const std::string& path, const std::string& key) const {
+    const json& v = member(j, path, key);
+    if (!v.is_object()) wrong(at(path, key), "an object", v);
+    return v;
+  }
+  const json& array(const json& j, const std::string& path, const std::string& key) const {
+    const json& v = member(j, path, key);
+    if (!v.is_array()) wrong(at(path, key), "an array", v);
+    return v;
+  }
+  std::string text(const json& j, const std::string& path, const std::string& key) const {
+    const json& v = member(j, path, key);
+    if (!v.is_string()) wrong(at(path, key), "a string", v);
+    return v.get<std::string>();
+  }
+  std::vector<std::string> texts(const json& j, const std::string& path,
+                                 const std::string& key) const {
+    std::vector<std::string> r;
+    const json& v = array(j, path, key);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (!v[k].is_string()) wrong(fmt::format("{}[{}]", at(path, key), k), "a string", v[k]);
+      r.push_back(v[k].get<std::string>());
+    }
+    return r;
+  }
+  /// A whole number ≥ 0.
+  std::uint64_t count(const json& j, const std::string& path, const std::string& key) const {
+    const json& v = member(j, path, key);
+    if (!v.is_number_unsigned()) wrong(at(path, key), "a whole number ≥ 0", v);
+    return v.get<std::uint64_t>();
+  }
+  /// A finite number; with `nullable`, null (NaN: a closure with no gap to close) as well.
+  double number(const json& j, const std::string& path, const std::string& key,
+                bool nullable = false) const {
+    const json& v = member(j, path, key);
+    if (nullable && v.is_null()) return std::numeric_limits<double>::quiet_NaN();
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
+      wrong(at(path, key), nullable ? "a number or null" : "a finite number", v);
+    return v.get<double>();
+  }
 
-Targets read_targets(const json& j, const fs::path& file) {
-  const json& t = member(j, "targets", file, "");
-  Targets r;
-  r.min_level = number(t, "min_level", file, "targets");
-  r.top1 = number(t, "top1", file, "targets");
-  r.top3 = number(t, "top3", file, "targets");
-  r.null_false_positive = number(t, "null_false_positive", file, "targets");
-  r.closure_ratio = number(t, "closure_ratio", file, "targets");
-  return r;
-}
+  Targets targets(const json& j) const {
+    const json& t = object(j, "", "targets");
+    Targets r;
+    r.min_level = number(t, "targets", "min_level");
+    r.top1 = number(t, "targets", "top1");
+    r.top3 = number(t, "targets", "top3");
+    r.null_false_positive = number(t, "targets", "null_false_positive");
+    r.closure_ratio = number(t, "targets", "closure_ratio");
+    return r;
+  }
+
+  BlindOutcome outcome(const json& d, const std::string& path) const {
+    BlindOutcome o;
+    o.id = text(d, path, "id");
+    o.ranking = texts(d, path, "ranking");
+    o.verdict = text(d, path, "verdict");
+    o.named = text(d, path, "named");
+    o.strength = number(d, path, "strength", true);
+    o.linear_strength = number(d, path, "linear_strength", true);
+    o.chi2_base = number(d, path, "chi2_base");
+    o.chi2_final = number(d, path, "chi2");
+    o.n = static_cast<int>(count(d, path, "n"));
+    o.closure = number(d, path, "closure", true);
+    const json& oracle = member(d, path, "oracle");
+    o.oracle = !oracle.is_null();
+    if (o.oracle) {
+      const std::string p = at(path, "oracle");
+      if (!oracle.is_object()) wrong(p, "an object or null", oracle);
+      o.oracle_chi2 = number(oracle, p, "chi2", true);
+      o.oracle_closure = number(oracle, p, "closure", true);
+      o.oracle_strength = number(oracle, p, "strength", true);
+    }
+    return o;
+  }
+};
 
 bool same(const Targets& a, const Targets& b) {
   return a.min_level == b.min_level && a.top1 == b.top1 && a.top3 == b.top3 &&
          a.null_false_positive == b.null_false_positive && a.closure_ratio == b.closure_ratio;
 }
 
-BlindOutcome read_outcome(const json& d, const fs::path& file, const std::string& path) {
-  BlindOutcome o;
-  o.id = member(d, "id", file, path).get<std::string>();
-  o.ranking = member(d, "ranking", file, path).get<std::vector<std::string>>();
-  o.verdict = member(d, "verdict", file, path).get<std::string>();
-  o.named = member(d, "named", file, path).get<std::string>();
-  o.strength = number(d, "strength", file, path);
-  o.linear_strength = number(d, "linear_strength", file, path);
-  o.chi2_base = number(d, "chi2_base", file, path);
-  o.chi2_final = number(d, "chi2", file, path);
-  o.n = member(d, "n", file, path).get<int>();
-  o.closure = number(d, "closure", file, path);
-  const json& oracle = member(d, "oracle", file, path);
-  o.oracle = !oracle.is_null();
-  if (o.oracle) {
-    o.oracle_chi2 = number(oracle, "chi2", file, path + ".oracle");
-    o.oracle_closure = number(oracle, "closure", file, path + ".oracle");
-    o.oracle_strength = number(oracle, "strength", file, path + ".oracle");
-  }
-  return o;
-}
-
 PoolSource read_source(const fs::path& folder, BlindPool& pool) {
-  const fs::path file = folder / "score.json";
-  const json j = read_json(file);
+  const ScoreReader in{folder / "score.json"};
+  const json j = read_json(in.file);
   PoolSource src;
   src.folder = folder;
-  src.name = member(j, "name", file, "").get<std::string>();
-  src.seed = member(j, "seed", file, "").get<std::uint64_t>();
-  src.hash = member(j, "labels_sha256", file, "").get<std::string>();
-  const std::string diagnosis = member(j, "diagnosis", file, "").get<std::string>();
-  const Targets targets = read_targets(j, file);
+  src.name = in.text(j, "", "name");
+  src.seed = in.count(j, "", "seed");
+  src.hash = in.text(j, "", "labels_sha256");
+  const std::string diagnosis = in.text(j, "", "diagnosis");
+  const Targets targets = in.targets(j);
   if (pool.sources.empty()) {
     pool.diagnosis = diagnosis, pool.targets = targets;
   } else if (diagnosis != pool.diagnosis) {
-    fail(file, "diagnosis",
+    fail(in.file, "diagnosis",
          fmt::format("expected the diagnosis of {} ({}), found {}: a pool scores one diagnosis",
                      pool.sources.front().folder.string(), pool.diagnosis, diagnosis));
   } else if (!same(targets, pool.targets)) {
-    fail(file, "targets",
+    fail(in.file, "targets",
          fmt::format("expected the targets of {}, found others: a pool scores one set of targets",
                      pool.sources.front().folder.string()));
   }
   try {
     src.labels = open_labels(folder, src.hash);
-  } catch (const base::InputError&) {
-    throw;
   } catch (const std::exception& e) {
-    fail(folder / "labels.json", "", e.what());
+    throw base::InputError({}, "", e.what());  // the message names labels.json
   }
   std::map<std::string, BlindOutcome> by_id;
-  const json& datasets = member(j, "datasets", file, "");
+  const json& datasets = in.array(j, "", "datasets");
   for (std::size_t k = 0; k < datasets.size(); ++k) {
-    BlindOutcome o = read_outcome(datasets[k], file, fmt::format("datasets[{}]", k));
-    by_id.emplace(o.id, std::move(o));
+    const std::string path = fmt::format("datasets[{}]", k);
+    BlindOutcome o = in.outcome(datasets[k], path);
+    const std::string id = o.id;
+    if (!by_id.emplace(id, std::move(o)).second)
+      fail(in.file, path + ".id", fmt::format("expected each dataset once, found {} again", id));
   }
+  if (by_id.size() != src.labels.size())
+    fail(in.file, "datasets",
+         fmt::format("expected the {} datasets of the sealed labels, found {}: the blind test is "
+                     "unfinished or its score is not of these labels",
+                     src.labels.size(), by_id.size()));
   for (const TruthLabel& l : src.labels) {
     const auto it = by_id.find(l.id);
     if (it == by_id.end())
-      fail(file, "datasets",
+      fail(in.file, "datasets",
            fmt::format("expected an outcome for dataset {} of the sealed labels, found none: the "
                        "blind test is unfinished or its score is not of these labels",
                        l.id));
@@ -141,45 +194,47 @@ PoolSource read_source(const fs::path& folder, BlindPool& pool) {
   return src;
 }
 
+/// "blind tests 1 and 3 (A, C) share seed 2, so their calibration, and the specimen draws of 4
+/// datasets": a line when the sources are not independent, else "".
+std::string shared_line(const BlindPool& pool, std::size_t a, std::size_t b) {
+  const PoolSource& x = pool.sources[a];
+  const PoolSource& y = pool.sources[b];
+  int n = 0;  // datasets of y with a seed of x's
+  for (const TruthLabel& l : y.labels)
+    n += std::any_of(x.labels.begin(), x.labels.end(),
+                     [&](const TruthLabel& m) { return l.seed == m.seed; });
+  if (x.seed != y.seed && n == 0) return "";
+  return fmt::format(
+      "blind tests {} and {} ({}, {}) share {}the specimen draws of {} dataset{}: their datasets "
+      "are not independent",
+      a + 1, b + 1, x.folder.string(), y.folder.string(),
+      x.seed == y.seed ? fmt::format("seed {}, so their calibration, and ", x.seed) : "", n,
+      n == 1 ? "" : "s");
+}
+
 }  // namespace
 
 BlindPool read_blind_pool(const std::vector<fs::path>& folders) {
   BlindPool pool;
   for (const fs::path& folder : folders) {
     if (!fs::is_directory(folder))
-      fail(folder, "", "expected the folder of a finished blind test, found none");
+      fail(folder, "", "expected the folder of a finished blind test, found no folder");
     for (const PoolSource& s : pool.sources)
       if (fs::equivalent(s.folder, folder))
         fail(folder, "", "expected each blind test once, found this folder twice");
-    try {
-      pool.sources.push_back(read_source(folder, pool));
-    } catch (const json::exception& e) {
-      fail(folder / "score.json", "",
-           std::string("expected the score.json that `stalk blind-test` writes: ") + e.what());
-    }
+    pool.sources.push_back(read_source(folder, pool));
     const PoolSource& src = pool.sources.back();
-    for (std::size_t k = 0; k + 1 < pool.sources.size(); ++k)
+    const std::size_t last = pool.sources.size() - 1;
+    for (std::size_t k = 0; k < last; ++k) {
       if (pool.sources[k].hash == src.hash)
         fail(folder / "labels.json", "",
-             fmt::format("expected each blind test once, found the labels of {} again (sha256 {}): "
-                         "a copy would count its datasets twice",
+             fmt::format("expected each blind test once, found the labels of {} again (sha256 "
+                         "{}): a copy would count its datasets twice",
                          pool.sources[k].folder.string(), src.hash));
-    const std::string prefix = fmt::format("{}/", pool.sources.size());
-    for (std::size_t k = 0; k + 1 < pool.sources.size(); ++k) {
-      const PoolSource& other = pool.sources[k];
-      int same_seed = 0;  // datasets of this source with a seed of the other's
-      for (const TruthLabel& a : src.labels)
-        same_seed += std::any_of(other.labels.begin(), other.labels.end(),
-                                 [&](const TruthLabel& b) { return a.seed == b.seed; });
-      if (other.seed == src.seed || same_seed > 0)
-        pool.shared.push_back(fmt::format(
-            "blind tests {} and {} ({}, {}) share {}the specimen draws of {} datasets: their "
-            "datasets are not independent",
-            k + 1, pool.sources.size(), other.folder.string(), folder.string(),
-            other.seed == src.seed ? fmt::format("seed {}, so their calibration, and ", src.seed)
-                                   : std::string(),
-            same_seed));
+      const std::string line = shared_line(pool, k, last);
+      if (!line.empty()) pool.shared.push_back(line);
     }
+    const std::string prefix = fmt::format("{}/", pool.sources.size());
     for (std::size_t k = 0; k < src.labels.size(); ++k) {
       pool.labels.push_back(src.labels[k]);
       pool.labels.back().id = prefix + src.labels[k].id;
@@ -191,12 +246,11 @@ BlindPool read_blind_pool(const std::vector<fs::path>& folders) {
 }
 
 void write_pool_report(const BlindPool& pool, const BlindScore& s, const fs::path& out) {
-  fs::create_directories(out);
   std::string md = fmt::format("# Blind tests of diagnosis {}, pooled\n\n", pool.diagnosis);
   md += fmt::format(
       "{} blind tests, {} datasets; a dataset's id is its blind test's number and its own id. "
-      "Blind tests of different seeds draw their calibration and their datasets' specimens "
-      "independently.{}\n\n",
+      "The diagnosis is known by its name. Blind tests of different seeds draw their "
+      "calibration and their datasets' specimens independently.{}\n\n",
       pool.sources.size(), pool.labels.size(),
       pool.shared.empty()
           ? std::string(" No two of these share a seed or a dataset's seed.")
@@ -204,18 +258,18 @@ void write_pool_report(const BlindPool& pool, const BlindScore& s, const fs::pat
   md +=
       "| # | folder | blind test | seed | labels sha256 | datasets | top-1 | null false "
       "positives |\n|---|---|---|---|---|---|---|---|\n";
+  const auto count = [](const Rate& r) {
+    return r.total > 0 ? fmt::format("{}/{}", r.hits, r.total) : std::string("—");
+  };
   json sources = json::array();
   std::vector<std::string> reports;
   for (std::size_t k = 0; k < pool.sources.size(); ++k) {
     const PoolSource& src = pool.sources[k];
     const fs::path rel = fs::relative(fs::absolute(src.folder), fs::absolute(out));
-    const auto rate = [](const Rate& r) {
-      return r.total > 0 ? fmt::format("{}/{}", r.hits, r.total) : std::string("—");
-    };
     md += fmt::format("| {} | [{}]({}) | {} | {} | `{}` | {} | {} | {} |\n", k + 1,
                       src.folder.string(), (rel / "report.md").generic_string(), src.name, src.seed,
-                      src.hash.substr(0, 12), src.labels.size(), rate(src.score.top1),
-                      rate(src.score.null_false_positive));
+                      src.hash.substr(0, 12), src.labels.size(), count(src.score.top1),
+                      count(src.score.null_false_positive));
     for (const TruthLabel& l : src.labels)
       reports.push_back((rel / "diagnoses" / l.id / "report.md").generic_string());
     sources.push_back({{"folder", src.folder.string()},
@@ -226,6 +280,7 @@ void write_pool_report(const BlindPool& pool, const BlindScore& s, const fs::pat
                        {"score", score_json(src.score)}});
   }
   md += "\n" + score_markdown(pool.targets, s);
+  md += confusion_markdown(s);
   md += datasets_markdown(pool.labels, pool.outcomes, reports);
   const json j{
       {"diagnosis", pool.diagnosis},
@@ -234,8 +289,23 @@ void write_pool_report(const BlindPool& pool, const BlindScore& s, const fs::pat
       {"targets", targets_json(pool.targets)},
       {"score", score_json(s)},
       {"confusion", {{"truths", s.truths}, {"outcomes", s.outcomes}, {"counts", s.confusion}}}};
-  io::write_atomic(out / "report.md", md);
-  io::write_atomic(out / "score.json", j.dump(2) + "\n");
+  // Both files are made in full before either is written, and both are written under a
+  // temporary name before either replaces its target.
+  const std::string score = j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+  fs::create_directories(out);
+  const std::vector<std::pair<fs::path, const std::string*>> files{{out / "report.md", &md},
+                                                                   {out / "score.json", &score}};
+  for (const auto& [path, text] : files) {
+    std::ofstream f(path.string() + ".part", std::ios::binary | std::ios::trunc);
+    f << *text;
+    if (!f.flush()) {
+      for (const auto& [p, t] : files)
+        fs::remove(p.string() + ".part");
+      throw std::runtime_error(path.string() + ".part: cannot be written");
+    }
+  }
+  for (const auto& [path, text] : files)
+    fs::rename(path.string() + ".part", path);
 }
 
 }  // namespace stalk::diagnose

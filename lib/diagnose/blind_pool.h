@@ -1,4 +1,4 @@
-// Several finished blind tests of one diagnosis scored as one (docs/theory.md §24.5): each
+// Several finished blind tests of one diagnosis scored as one (docs/theory.md §24.4): each
 // folder's sealed labels, checked against its labels.sha256 and its score.json, and the
 // outcomes score.json records, pooled into one set of datasets and scored as a blind test
 // scores its own. A blind test draws its calibration specimens and each dataset's specimens
@@ -41,12 +41,14 @@ struct BlindPool {
   std::vector<std::string> shared;
 };
 
-/// Reads the finished blind tests in `folders`: base::InputError (exit 2) for a folder without
-/// score.json, labels that no longer match their seal, a dataset of the labels that score.json
-/// lacks, a folder or its sealed labels given twice, or sources of different diagnoses or targets.
+/// Reads the finished blind tests in `folders`: base::InputError (exit 2), naming the file and
+/// the key, for a folder without score.json, a value of the wrong type, labels that no longer
+/// match their seal, outcomes that are not one for each dataset of the labels, a folder or its
+/// sealed labels given twice, or sources of different diagnoses (by name) or targets.
 BlindPool read_blind_pool(const std::vector<std::filesystem::path>& folders);
 
-/// Writes report.md (the sources, the pooled score, every dataset) and score.json into `out`.
+/// Writes report.md (the sources, the pooled score, every dataset) and score.json into `out`,
+/// both made in full and written under temporary names before either replaces its target.
 void write_pool_report(const BlindPool& pool, const BlindScore& s,
                        const std::filesystem::path& out);
 

@@ -35,12 +35,20 @@ std::string percent(const Rate& r) {
   return r.total > 0 ? fmt::format("{:.0f} % ({}/{})", 100 * r.value(), r.hits, r.total) : "—";
 }
 
-/// "88 % (7/8; 95 % CI 47–100 %)", or "—" over no datasets.
+/// A bound of an interval in percent: whole, unless rounding would put it at 0 or 100 % where it
+/// is not (99.68 % is "99.7").
+std::string bound(double p) {
+  const std::string whole = fmt::format("{:.0f}", 100 * p);
+  if ((whole == "0" && p > 0) || (whole == "100" && p < 1)) return fmt::format("{:.1f}", 100 * p);
+  return whole;
+}
+
+/// "88 % (7/8; 95 % CI 47–99.7 %)", or "—" over no datasets.
 std::string percent_ci(const Rate& r) {
   if (r.total == 0) return "—";
   const Interval ci = clopper_pearson(r);
-  return fmt::format("{:.0f} % ({}/{}; 95 % CI {:.0f}–{:.0f} %)", 100 * r.value(), r.hits, r.total,
-                     100 * ci.low, 100 * ci.high);
+  return fmt::format("{:.0f} % ({}/{}; 95 % CI {}–{} %)", 100 * r.value(), r.hits, r.total,
+                     bound(ci.low), bound(ci.high));
 }
 
 /// One closure in percent, or "—" where there was no gap above the noise floor to close.
@@ -242,7 +250,7 @@ std::string score_lines(const Targets& targets, const BlindScore& s) {
                    percent_ci(s.null_false_positive), 100 * targets.null_false_positive,
                    mark(s.null_false_positive.total, s.null_met));
   t += fmt::format("  unexplained recall {}, outside truths named as an effect {}\n",
-                   percent(s.unexplained), percent(s.outside_named));
+                   percent_ci(s.unexplained), percent_ci(s.outside_named));
   t += fmt::format("  closure over the oracle's {} (target {:.0f} %, {})\n", closure_text(s),
                    100 * targets.closure_ratio, mark(s.closure_n, s.closure_met));
   t += fmt::format("  strength error, recalibrated (linear), median {}", strength_text(s));
@@ -273,7 +281,11 @@ std::string score_markdown(const Targets& targets, const BlindScore& s) {
   for (const auto& [level, x] : s.top1_by_level)
     md += fmt::format("| {:.3g} | {} | {} | {} |\n", level, percent(x),
                       percent(s.top3_by_level.at(level)), percent(s.named_by_level.at(level)));
-  md +=
+  return md;
+}
+
+std::string confusion_markdown(const BlindScore& s) {
+  std::string md =
       "\n## Confusion matrix\n\nTruth (rows) against the verdict (the effect it names, or "
       "its word).\n\n| truth |";
   for (const std::string& c : s.outcomes)
@@ -361,6 +373,7 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
     md += fmt::format("| {} | {:.4g} | {} | {} |\n", sc.effect, sc.per_sd, sc.row,
                       fmt::join(per, "; "));
   }
+  md += confusion_markdown(s);
   std::vector<std::string> reports;
   for (const TruthLabel& l : r.labels)
     reports.push_back("diagnoses/" + l.id + "/report.md");

@@ -10,9 +10,9 @@
 //   strength error |s − s_true|/s_true of the oracle's recalibrated strength and of the
 //                  attribution's linear ŝ, median over the same datasets
 // The confusion matrix counts each truth (effect, none, outside effect) against the verdict's
-// outcome (the effect named, or consistent, unexplained, undetermined). Every rate carries its
-// exact (Clopper–Pearson) 95 % interval: with a handful of datasets a rate's point value says
-// little about whether its target is met.
+// outcome (the effect named, or consistent, unexplained, undetermined). Every overall rate
+// carries its exact (Clopper–Pearson) 95 % interval (the per-level ones in score.json too):
+// with a handful of datasets a rate's point value says little about whether its target is met.
 #pragma once
 
 #include <filesystem>
@@ -61,12 +61,14 @@ inline BlindScore score_blind_test(const BlindTest& b, const BlindResult& r) {
 
 nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindScore& s);
 
-/// score.json's "targets" and "score" (every rate with its interval).
+/// score.json's "targets" and "score" (every rate, per level too, with its interval).
 nlohmann::json targets_json(const Targets& t);
 nlohmann::json score_json(const BlindScore& s);
 
-/// report.md's sections "Score" (with the intervals), per level and "Confusion matrix".
+/// report.md's section "Score": every overall rate with its interval, then per level.
 std::string score_markdown(const Targets& t, const BlindScore& s);
+/// report.md's section "Confusion matrix".
+std::string confusion_markdown(const BlindScore& s);
 
 /// Writes report.md and score.json into `out`.
 void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindScore& s,

@@ -8,7 +8,6 @@
 // recalibrated model (one of its two starts). The full blind test is a benchmark
 // (docs/validation.md).
 #include <cstdlib>
-#include <fstream>
 
 #include <sys/wait.h>
 

@@ -1,6 +1,5 @@
 // The same YAML always gives the same specimen, bit for bit (DESIGN §4).
 #include <cstring>
-#include <fstream>
 
 #include "io/vtk_specimen.h"
 #include "support.h"

@@ -2,8 +2,14 @@
 // report writes, scored as one and counted by hand, and every kind of bad pool refused.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <functional>
 
+#include <sys/wait.h>
+
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
@@ -38,19 +44,22 @@ struct Set {
 };
 
 /// A finished blind test's folder: labels.json and its seal as the blind test writes them, and
-/// its report.
+/// its report. The k-th dataset's seed is 100 `draws` + k (`draws` the seed unless told), so
+/// blind tests of one seed share their datasets' seeds by position, as truth.cpp draws them.
 void write_folder(const fs::path& dir, const std::string& diagnosis, std::uint64_t seed,
-                  const Set& set, Targets targets = {}) {
+                  const Set& set, Targets targets = {}, std::uint64_t draws = 0) {
   fs::create_directories(dir);
   nlohmann::json labels = nlohmann::json::array();
-  for (const TruthLabel& l : set.labels)
+  for (std::size_t k = 0; k < set.labels.size(); ++k) {
+    const TruthLabel& l = set.labels[k];
     labels.push_back({{"id", l.id},
                       {"kind", l.kind},
                       {"effect", l.effect},
                       {"level", l.level},
                       {"strength", l.strength},
                       {"clamped", l.clamped},
-                      {"seed", seed * 100 + l.seed}});
+                      {"seed", (draws > 0 ? draws : seed) * 100 + k}});
+  }
   const std::string text = labels.dump(2) + "\n";
   std::ofstream(dir / "labels.json") << text;
   const std::string hash = base::sha256_hex(text);
@@ -61,6 +70,14 @@ void write_folder(const fs::path& dir, const std::string& diagnosis, std::uint64
   BlindResult r;
   r.sealed.hash = hash, r.labels = set.labels, r.outcomes = set.outcomes;
   write_blind_report(b, r, score_blind_test(b, r), dir);
+}
+
+/// One effect dataset named right and one null.
+Set effect_and_null() {
+  Set s;
+  s.add("effect", "e", 2, "e", "e", 0.8, 1.0);
+  s.add("null", "", 0, "e", "", 1.0, 0.0);
+  return s;
 }
 
 /// The message of the InputError `f` throws ("" when it throws none).
@@ -77,12 +94,12 @@ std::string input_error(F f) {
 TEST_CASE("finished blind tests pool into one score counted by hand", "[blind]") {
   const fs::path dir = fresh_folder("blind_pool");
   Set a, b;
-  a.add("effect", "e", 2, "e", "e", 0.8, 1.0);  // top-1, named, closure ratio 0.8
-  a.add("effect", "e", 4, "x", "", 0.0, 0.5);   // missed: ratio 0
-  a.add("null", "", 0, "e", "e", 1.0, 0.0);     // a false positive
-  a.add("null", "", 0, "e", "", 1.0, 0.0);
-  b.add("effect", "f", 2, "f", "f", 0.9, 0.9);  // ratio 1
-  b.add("effect", "f", 1, "x", "", 0.0, 0.5);   // below min_level: not in the targets
+  a.add("effect", "e", 2, "e", "e", 0.8, 1.0);       // top-1, named, closure ratio 0.8
+  a.add("effect", "e", 4, "x", "", 0.0, 0.5);        // missed: ratio 0
+  a.add("null", "", 0, "e", "e", 1.0, 0.0);          // a false positive
+  a.add("null", "", 0, "e", "", std::nan(""), 0.0);  // no gap above the noise floor
+  b.add("effect", "f", 2, "f", "f", 0.9, 0.9);       // ratio 1
+  b.add("effect", "f", 1, "x", "", 0.0, 0.5);        // below min_level: not in the targets
   b.add("null", "", 0, "x", "", 1.0, 0.0);
   b.add("null", "", 0, "x", "", 1.0, 0.0);
   b.add("null", "", 0, "x", "", 1.0, 0.0);
@@ -97,6 +114,7 @@ TEST_CASE("finished blind tests pool into one score counted by hand", "[blind]")
   CHECK(pool.labels[4].id == "2/D1");
   CHECK(pool.outcomes[4].id == "2/D1");
   CHECK(pool.outcomes[4].named == "f");
+  CHECK(std::isnan(pool.outcomes[3].closure));  // null in score.json, NaN again
   CHECK(pool.shared.empty());
   // Each source's own score, and the pool's.
   CHECK(pool.sources[0].score.top1.hits == 1);
@@ -129,21 +147,28 @@ TEST_CASE("finished blind tests pool into one score counted by hand", "[blind]")
   CHECK(md.find("(../a/report.md) | blind_1 | 1 |") != std::string::npos);
   CHECK(md.find("No two of these share a seed") != std::string::npos);
 
-  // A blind test of the same seed shares the calibration and the datasets' draws: reported.
+  // A blind test of the same seed shares the calibration and its first four datasets' draws
+  // with a (of four datasets); one of another seed whose datasets' seeds are a's, those draws
+  // alone. Both are reported.
   write_folder(dir / "c", "diag", 1, b);
-  const BlindPool same = read_blind_pool({dir / "a", dir / "b", dir / "c"});
-  REQUIRE(same.shared.size() == 1);
+  Set b6 = b;
+  b6.add("null", "", 0, "x", "", 1.0, 0.0);
+  write_folder(dir / "d", "diag", 7, b6, {}, 1);
+  const BlindPool same = read_blind_pool({dir / "a", dir / "b", dir / "c", dir / "d"});
+  REQUIRE(same.shared.size() == 3);
   CHECK(same.shared[0].find("blind tests 1 and 3") != std::string::npos);
-  CHECK(same.shared[0].find("share seed 1, so their calibration, and the specimen draws of 5 "
+  CHECK(same.shared[0].find("share seed 1, so their calibration, and the specimen draws of 4 "
                             "datasets") != std::string::npos);
+  CHECK(same.shared[1].find("blind tests 1 and 4") != std::string::npos);
+  CHECK(same.shared[1].find("share the specimen draws of 4 datasets") != std::string::npos);
+  CHECK(same.shared[2].find("blind tests 3 and 4") != std::string::npos);
+  CHECK(same.shared[2].find("draws of 5 datasets") != std::string::npos);
   fs::remove_all(dir);
 }
 
 TEST_CASE("a pool refuses what it cannot score as one", "[blind]") {
   const fs::path dir = fresh_folder("blind_pool_bad");
-  Set a;
-  a.add("effect", "e", 2, "e", "e", 0.8, 1.0);
-  a.add("null", "", 0, "e", "", 1.0, 0.0);
+  const Set a = effect_and_null();
   write_folder(dir / "a", "diag", 1, a);
   write_folder(dir / "other", "another", 2, a);
   Targets strict;
@@ -174,13 +199,79 @@ TEST_CASE("a pool refuses what it cannot score as one", "[blind]") {
   nlohmann::json j = read_json(dir / "a" / "score.json");
   j["datasets"].erase(1);
   std::ofstream(dir / "a" / "score.json") << j.dump();
-  CHECK(pool({dir / "a"}).find("expected an outcome for dataset D2") != std::string::npos);
+  CHECK(pool({dir / "a"}).find("expected the 2 datasets of the sealed labels, found 1") !=
+        std::string::npos);
+  j = read_json(dir / "strict" / "score.json");
+  j["datasets"][1]["id"] = "D9";
+  std::ofstream(dir / "strict" / "score.json") << j.dump();
+  CHECK(pool({dir / "strict"}).find("expected an outcome for dataset D2") != std::string::npos);
   j = read_json(dir / "other" / "score.json");
   j.erase("diagnosis");
   std::ofstream(dir / "other" / "score.json") << j.dump();
   CHECK(pool({dir / "other"}).find("'diagnosis': expected this key") != std::string::npos);
   fs::remove(dir / "strict" / "score.json");
   CHECK(pool({dir / "strict"}).find("no such file") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a pool names the key of a score.json value of the wrong type", "[blind]") {
+  const fs::path dir = fresh_folder("blind_pool_types");
+  const Set a = effect_and_null();
+  write_folder(dir / "a", "diag", 1, a);
+  const nlohmann::json good = read_json(dir / "a" / "score.json");
+  const auto with = [&](const std::function<void(nlohmann::json&)>& change) {
+    nlohmann::json j = good;
+    change(j);
+    std::ofstream(dir / "a" / "score.json") << j.dump();
+    return input_error([&] { read_blind_pool({dir / "a"}); });
+  };
+  using J = nlohmann::json;
+  CHECK(with([](J& j) { j["datasets"][0]["id"] = 5; }) ==
+        (dir / "a" / "score.json").string() +
+            ": error: 'datasets[0].id': expected a string, found 5");
+  CHECK(with([](J& j) {
+          j["datasets"][1]["n"] = 1.7;
+        }).find("'datasets[1].n': expected a whole number ≥ 0, found 1.7") != std::string::npos);
+  CHECK(with([](J& j) { j["seed"] = -1; }).find("'seed': expected a whole number ≥ 0, found -1") !=
+        std::string::npos);
+  CHECK(with([](J& j) {
+          j["targets"]["top1"] = nullptr;
+        }).find("'targets.top1': expected a finite number, found null") != std::string::npos);
+  CHECK(with([](J& j) {
+          j["targets"] = nullptr;
+        }).find("'targets': expected an object, found null") != std::string::npos);
+  CHECK(with([](J& j) {
+          j["datasets"][0]["oracle"] = 5;
+        }).find("'datasets[0].oracle': expected an object or null, found 5") != std::string::npos);
+  CHECK(with([](J& j) {
+          j["datasets"][0]["ranking"][1] = false;
+        }).find("'datasets[0].ranking[1]': expected a string, found false") != std::string::npos);
+  CHECK(with([](J& j) {
+          j["datasets"] = nullptr;
+        }).find("'datasets': expected an array, found null") != std::string::npos);
+  CHECK(with([](J& j) {
+          j["datasets"][1]["id"] = "D1";
+        }).find("'datasets[1].id': expected each dataset once, found D1 again") !=
+        std::string::npos);
+  CHECK(with([](J& j) { j = J::array(); }).find("'(top level)': expected an object") !=
+        std::string::npos);
+  CHECK(with([](J& j) { j["datasets"][0]["closure"] = nullptr; }).empty());  // null: NaN
+
+  // The command line: the pool may not replace a blind test's own report, nor lie under a file.
+  std::ofstream(dir / "a" / "score.json") << good.dump();
+  const auto run = [&](const std::string& out) {
+    const std::string cmd = fmt::format("{} blind-score {} --out {} > {} 2>&1", STALK_BINARY,
+                                        (dir / "a").string(), out, (dir / "log.txt").string());
+    return WEXITSTATUS(std::system(cmd.c_str()));
+  };
+  CHECK(run((dir / "a").string()) == 2);
+  CHECK(file_text(dir / "log.txt").find("found a blind test's folder") != std::string::npos);
+  CHECK(read_json(dir / "a" / "score.json") == good);
+  CHECK(run((dir / "a" / "score.json" / "pool").string()) == 2);
+  CHECK(file_text(dir / "log.txt").find("found the file") != std::string::npos);
+  CHECK(run((dir / "pool").string()) == 0);
+  CHECK(fs::exists(dir / "pool" / "score.json"));
+  CHECK_FALSE(fs::exists(dir / "pool" / "score.json.part"));
   fs::remove_all(dir);
 }
 

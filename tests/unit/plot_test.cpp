@@ -1,7 +1,6 @@
 // The gnuplot scripts and their drawings; the drawings are checked where gnuplot is on PATH.
 #include <cstdlib>
 #include <fstream>
-#include <iterator>
 
 #include <fmt/format.h>
 
