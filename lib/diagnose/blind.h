@@ -58,6 +58,7 @@ struct TruthSettings {
 struct Targets {
   double min_level = 2.0;  ///< the targets count the effects at this level (SDs) or more
   double top1 = 0.8, top3 = 0.95, null_false_positive = 0.1, closure_ratio = 0.7;
+  bool operator==(const Targets&) const = default;
 };
 
 struct BlindTest {

@@ -6,13 +6,13 @@
 #include <iterator>
 #include <limits>
 #include <map>
-#include <stdexcept>
 #include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "io/atomic_file.h"
 
 namespace stalk::diagnose {
 namespace {
@@ -136,11 +136,6 @@ struct ScoreReader {
   }
 };
 
-bool same(const Targets& a, const Targets& b) {
-  return a.min_level == b.min_level && a.top1 == b.top1 && a.top3 == b.top3 &&
-         a.null_false_positive == b.null_false_positive && a.closure_ratio == b.closure_ratio;
-}
-
 PoolSource read_source(const fs::path& folder, BlindPool& pool) {
   const ScoreReader in{folder / "score.json"};
   const json j = read_json(in.file);
@@ -157,7 +152,7 @@ PoolSource read_source(const fs::path& folder, BlindPool& pool) {
     fail(in.file, "diagnosis",
          fmt::format("expected the diagnosis of {} ({}), found {}: a pool scores one diagnosis",
                      pool.sources.front().folder.string(), pool.diagnosis, diagnosis));
-  } else if (!same(targets, pool.targets)) {
+  } else if (targets != pool.targets) {
     fail(in.file, "targets",
          fmt::format("expected the targets of {}, found others: a pool scores one set of targets",
                      pool.sources.front().folder.string()));
@@ -282,30 +277,13 @@ void write_pool_report(const BlindPool& pool, const BlindScore& s, const fs::pat
   md += "\n" + score_markdown(pool.targets, s);
   md += confusion_markdown(s);
   md += datasets_markdown(pool.labels, pool.outcomes, reports);
-  const json j{
-      {"diagnosis", pool.diagnosis},
-      {"sources", sources},
-      {"shared", pool.shared},
-      {"targets", targets_json(pool.targets)},
-      {"score", score_json(s)},
-      {"confusion", {{"truths", s.truths}, {"outcomes", s.outcomes}, {"counts", s.confusion}}}};
-  // Both files are made in full before either is written, and both are written under a
-  // temporary name before either replaces its target.
-  const std::string score = j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+  const json j{{"diagnosis", pool.diagnosis}, {"sources", sources},
+               {"shared", pool.shared},       {"targets", targets_json(pool.targets)},
+               {"score", score_json(s)},      {"confusion", confusion_json(s)}};
+  std::string score = j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
   fs::create_directories(out);
-  const std::vector<std::pair<fs::path, const std::string*>> files{{out / "report.md", &md},
-                                                                   {out / "score.json", &score}};
-  for (const auto& [path, text] : files) {
-    std::ofstream f(path.string() + ".part", std::ios::binary | std::ios::trunc);
-    f << *text;
-    if (!f.flush()) {
-      for (const auto& [p, t] : files)
-        fs::remove(p.string() + ".part");
-      throw std::runtime_error(path.string() + ".part: cannot be written");
-    }
-  }
-  for (const auto& [path, text] : files)
-    fs::rename(path.string() + ".part", path);
+  io::write_atomic_all(
+      {{out / "report.md", std::move(md)}, {out / "score.json", std::move(score)}});
 }
 
 }  // namespace stalk::diagnose

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include <fmt/format.h>
 #include <boost/math/distributions/beta.hpp>
+
+#include <fmt/format.h>
 
 #include "io/atomic_file.h"
 
@@ -182,6 +183,10 @@ nlohmann::json score_json(const BlindScore& s) {
             {"closure_ratio", s.closure_met}}}};
 }
 
+nlohmann::json confusion_json(const BlindScore& s) {
+  return {{"truths", s.truths}, {"outcomes", s.outcomes}, {"counts", s.confusion}};
+}
+
 nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindScore& s) {
   nlohmann::json datasets = nlohmann::json::array();
   for (std::size_t k = 0; k < r.labels.size(); ++k) {
@@ -230,7 +235,7 @@ nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindS
           {"scales", scales},
           {"targets", targets_json(b.targets)},
           {"score", score_json(s)},
-          {"confusion", {{"truths", s.truths}, {"outcomes", s.outcomes}, {"counts", s.confusion}}},
+          {"confusion", confusion_json(s)},
           {"datasets", datasets}};
 }
 
@@ -379,8 +384,8 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
     reports.push_back("diagnoses/" + l.id + "/report.md");
   md += datasets_markdown(r.labels, r.outcomes, reports);
   std::filesystem::create_directories(out);
-  io::write_atomic(out / "report.md", md);
-  io::write_atomic(out / "score.json", blind_json(b, r, s).dump(2) + "\n");
+  io::write_atomic_all(
+      {{out / "report.md", md}, {out / "score.json", blind_json(b, r, s).dump(2) + "\n"}});
 }
 
 }  // namespace stalk::diagnose

@@ -64,6 +64,8 @@ nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindS
 /// score.json's "targets" and "score" (every rate, per level too, with its interval).
 nlohmann::json targets_json(const Targets& t);
 nlohmann::json score_json(const BlindScore& s);
+/// score.json's "confusion": truths, outcomes and the counts of each pair.
+nlohmann::json confusion_json(const BlindScore& s);
 
 /// report.md's section "Score": every overall rate with its interval, then per level.
 std::string score_markdown(const Targets& t, const BlindScore& s);

@@ -271,7 +271,7 @@ TEST_CASE("a pool names the key of a score.json value of the wrong type", "[blin
   CHECK(file_text(dir / "log.txt").find("found the file") != std::string::npos);
   CHECK(run((dir / "pool").string()) == 0);
   CHECK(fs::exists(dir / "pool" / "score.json"));
-  CHECK_FALSE(fs::exists(dir / "pool" / "score.json.part"));
+  CHECK(std::distance(fs::directory_iterator(dir / "pool"), fs::directory_iterator()) == 2);
   fs::remove_all(dir);
 }
 
