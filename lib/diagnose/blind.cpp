@@ -6,9 +6,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "base/sha256.h"
 #include "config/reader.h"
 #include "diagnose/blind_schema.h"
 #include "diagnose/report.h"
+#include "io/text_file.h"
 
 namespace stalk::diagnose {
 namespace {
@@ -63,6 +65,7 @@ BlindTest read_blind_test(const config::Document& doc, const material::Library& 
   b.diagnosis_file = b.folder / r.text("diagnosis");
   if (!std::filesystem::is_regular_file(b.diagnosis_file))
     r.fail("diagnosis", "expected a diagnosis file, found none at " + b.diagnosis_file.string());
+  b.diagnosis_sha256 = base::sha256_hex(io::read_text_file(b.diagnosis_file));
   b.model = read_diagnosis_model(config::Document::load_file(b.diagnosis_file), library);
   for (const DiagnosisCase& c : b.model.cases)
     if (c.test.empty()) r.fail("diagnosis", "expected its load cases to name their tests");

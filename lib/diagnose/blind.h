@@ -64,7 +64,8 @@ struct Targets {
 struct BlindTest {
   std::string name, description;
   std::filesystem::path folder, diagnosis_file;
-  Diagnosis model;  ///< the diagnosis file's model (read_diagnosis_model)
+  std::string diagnosis_sha256;  ///< of the diagnosis file's bytes, as read
+  Diagnosis model;               ///< the diagnosis file's model (read_diagnosis_model)
   TruthSettings truth;
   std::vector<const EffectInfo*> effects;  ///< truths in the diagnosis' effects
   std::vector<const EffectInfo*> outside;  ///< truths not in them

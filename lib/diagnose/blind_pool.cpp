@@ -136,6 +136,19 @@ struct ScoreReader {
   }
 };
 
+/// The first key, in order, whose value differs between the objects a and b ("" when none).
+std::string first_difference(const json& a, const json& b) {
+  for (const auto& [key, value] : a.items())
+    if (!b.contains(key) || b.at(key) != value) return key;
+  for (const auto& [key, value] : b.items())
+    if (!a.contains(key)) return key;
+  return "";
+}
+
+std::string value_text(const json& j, const std::string& key) {
+  return j.contains(key) ? j.at(key).dump() : std::string("none");
+}
+
 PoolSource read_source(const fs::path& folder, BlindPool& pool) {
   const ScoreReader in{folder / "score.json"};
   const json j = read_json(in.file);
@@ -145,13 +158,28 @@ PoolSource read_source(const fs::path& folder, BlindPool& pool) {
   src.seed = in.count(j, "", "seed");
   src.hash = in.text(j, "", "labels_sha256");
   const std::string diagnosis = in.text(j, "", "diagnosis");
+  src.diagnosis_sha256 = in.text(j, "", "diagnosis_sha256");
+  src.truth = in.object(j, "", "truth");
   const Targets targets = in.targets(j);
   if (pool.sources.empty()) {
-    pool.diagnosis = diagnosis, pool.targets = targets;
+    pool.diagnosis = diagnosis, pool.diagnosis_sha256 = src.diagnosis_sha256;
+    pool.truth = src.truth, pool.targets = targets;
   } else if (diagnosis != pool.diagnosis) {
     fail(in.file, "diagnosis",
          fmt::format("expected the diagnosis of {} ({}), found {}: a pool scores one diagnosis",
                      pool.sources.front().folder.string(), pool.diagnosis, diagnosis));
+  } else if (src.diagnosis_sha256 != pool.diagnosis_sha256) {
+    fail(in.file, "diagnosis_sha256",
+         fmt::format("expected the diagnosis file of {} (sha256 {}), found another of the same "
+                     "name (sha256 {}): a pool scores one diagnosis",
+                     pool.sources.front().folder.string(), pool.diagnosis_sha256.substr(0, 12),
+                     src.diagnosis_sha256.substr(0, 12)));
+  } else if (const std::string key = first_difference(pool.truth, src.truth); !key.empty()) {
+    fail(in.file, "truth." + key,
+         fmt::format("expected the truth settings of {} ({}), found {}: a pool scores one truth "
+                     "model; pool the blind tests of each truth apart",
+                     pool.sources.front().folder.string(), value_text(pool.truth, key),
+                     value_text(src.truth, key)));
   } else if (targets != pool.targets) {
     fail(in.file, "targets",
          fmt::format("expected the targets of {}, found others: a pool scores one set of targets",
@@ -244,9 +272,11 @@ void write_pool_report(const BlindPool& pool, const BlindScore& s, const fs::pat
   std::string md = fmt::format("# Blind tests of diagnosis {}, pooled\n\n", pool.diagnosis);
   md += fmt::format(
       "{} blind tests, {} datasets; a dataset's id is its blind test's number and its own id. "
-      "The diagnosis is known by its name. Blind tests of different seeds draw their "
-      "calibration and their datasets' specimens independently.{}\n\n",
-      pool.sources.size(), pool.labels.size(),
+      "Every one ran the same diagnosis file (sha256 `{}`) on truths of the same settings "
+      "(`{}`). Blind tests of different seeds draw their calibration and their datasets' "
+      "specimens independently.{}\n\n",
+      pool.sources.size(), pool.labels.size(), pool.diagnosis_sha256.substr(0, 12),
+      pool.truth.dump(),
       pool.shared.empty()
           ? std::string(" No two of these share a seed or a dataset's seed.")
           : fmt::format("\n\n**Not independent:** {}.", fmt::join(pool.shared, "; ")));
@@ -277,7 +307,8 @@ void write_pool_report(const BlindPool& pool, const BlindScore& s, const fs::pat
   md += "\n" + score_markdown(pool.targets, s);
   md += confusion_markdown(s);
   md += datasets_markdown(pool.labels, pool.outcomes, reports);
-  const json j{{"diagnosis", pool.diagnosis}, {"sources", sources},
+  const json j{{"diagnosis", pool.diagnosis}, {"diagnosis_sha256", pool.diagnosis_sha256},
+               {"truth", pool.truth},         {"sources", sources},
                {"shared", pool.shared},       {"targets", targets_json(pool.targets)},
                {"score", score_json(s)},      {"confusion", confusion_json(s)}};
   std::string score = j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";

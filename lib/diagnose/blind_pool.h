@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "diagnose/blind.h"
 #include "diagnose/blind_score.h"
 
@@ -23,14 +25,18 @@ struct PoolSource {
   std::string name;  ///< the blind test's
   std::uint64_t seed = 0;
   std::string hash;  ///< labels.sha256
+  std::string diagnosis_sha256;
+  nlohmann::json truth;  ///< truth_json of its truth settings
   std::vector<TruthLabel> labels;
   std::vector<BlindOutcome> outcomes;  ///< in the labels' order
   BlindScore score;                    ///< of this blind test alone
 };
 
 struct BlindPool {
-  std::string diagnosis;  ///< the diagnosis every source ran
-  Targets targets;        ///< the same in every source
+  std::string diagnosis;         ///< the diagnosis every source ran, by name ...
+  std::string diagnosis_sha256;  ///< ... and by its file's bytes
+  nlohmann::json truth;          ///< the truth settings, the same in every source
+  Targets targets;               ///< the same in every source
   std::vector<PoolSource> sources;
   /// Every source's datasets in the order given, each id prefixed by its source's number
   /// ("2/D07").
@@ -44,7 +50,8 @@ struct BlindPool {
 /// Reads the finished blind tests in `folders`: base::InputError (exit 2), naming the file and
 /// the key, for a folder without score.json, a value of the wrong type, labels that no longer
 /// match their seal, outcomes that are not one for each dataset of the labels, a folder or its
-/// sealed labels given twice, or sources of different diagnoses (by name) or targets.
+/// sealed labels given twice, or sources of different diagnoses (by name or by the sha256 of
+/// the file), truth settings or targets.
 BlindPool read_blind_pool(const std::vector<std::filesystem::path>& folders);
 
 /// Writes report.md (the sources, the pooled score, every dataset) and score.json into `out`,

@@ -187,6 +187,21 @@ nlohmann::json confusion_json(const BlindScore& s) {
   return {{"truths", s.truths}, {"outcomes", s.outcomes}, {"counts", s.confusion}};
 }
 
+nlohmann::json truth_json(const TruthSettings& t) {
+  return {{"set", t.set},
+          {"specimens", t.specimens},
+          {"diameter_cv", t.diameter_cv},
+          {"stiffness_scatter", t.stiffness_scatter},
+          {"stiffness_cv", t.stiffness_cv},
+          {"strength_cv", t.strength_cv},
+          {"noise", t.noise},
+          {"toe", t.toe},
+          {"toe_force", t.toe_force},
+          {"bow_sd", t.bow_sd},
+          {"moisture", t.moisture},
+          {"moisture_sd", t.moisture_sd}};
+}
+
 nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindScore& s) {
   nlohmann::json datasets = nlohmann::json::array();
   for (std::size_t k = 0; k < r.labels.size(); ++k) {
@@ -225,6 +240,8 @@ nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindS
                       {"clamped", sc.clamped}});
   return {{"name", b.name},
           {"diagnosis", b.model.name},
+          {"diagnosis_sha256", b.diagnosis_sha256},
+          {"truth", truth_json(b.truth)},
           {"seed", b.seed},
           {"labels_sha256", r.sealed.hash},
           {"calibration",
@@ -337,10 +354,10 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
                         const std::filesystem::path& out) {
   std::string md = fmt::format("# Blind test {}\n\n{}\n\n", b.name, b.description);
   md += fmt::format(
-      "Diagnosis `{}` on {} datasets, {} specimens per load case; labels sealed before the "
-      "diagnoses ran, sha256 `{}` (labels.json, seed {}).\n\n",
-      b.diagnosis_file.filename().string(), r.labels.size(), b.truth.specimens, r.sealed.hash,
-      b.seed);
+      "Diagnosis `{}` (the file's sha256 `{}`) on {} datasets, {} specimens per load case; "
+      "labels sealed before the diagnoses ran, sha256 `{}` (labels.json, seed {}).\n\n",
+      b.diagnosis_file.filename().string(), b.diagnosis_sha256.substr(0, 12), r.labels.size(),
+      b.truth.specimens, r.sealed.hash, b.seed);
   md += fmt::format(
       "The truth model: the diagnosis' base model with `{}`; specimen scatter: diameter CV "
       "{:.3g}, bond stiffness CV {:.3g} and strength CV {:.3g} between specimens, bond "

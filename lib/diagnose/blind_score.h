@@ -61,6 +61,8 @@ inline BlindScore score_blind_test(const BlindTest& b, const BlindResult& r) {
 
 nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindScore& s);
 
+/// score.json's "truth": every setting of the truth models (TruthSettings), by its key.
+nlohmann::json truth_json(const TruthSettings& t);
 /// score.json's "targets" and "score" (every rate, per level too, with its interval).
 nlohmann::json targets_json(const Targets& t);
 nlohmann::json score_json(const BlindScore& s);

@@ -14,6 +14,7 @@
 
 #include "base/error.h"
 #include "base/sha256.h"
+#include "config/document.h"
 #include "diagnose/blind_pool.h"
 #include "diagnose/blind_score.h"
 #include "support.h"
@@ -47,7 +48,8 @@ struct Set {
 /// its report. The k-th dataset's seed is 100 `draws` + k (`draws` the seed unless told), so
 /// blind tests of one seed share their datasets' seeds by position, as truth.cpp draws them.
 void write_folder(const fs::path& dir, const std::string& diagnosis, std::uint64_t seed,
-                  const Set& set, Targets targets = {}, std::uint64_t draws = 0) {
+                  const Set& set, Targets targets = {}, std::uint64_t draws = 0,
+                  TruthSettings truth = {}, std::string diagnosis_bytes = "") {
   fs::create_directories(dir);
   nlohmann::json labels = nlohmann::json::array();
   for (std::size_t k = 0; k < set.labels.size(); ++k) {
@@ -66,7 +68,8 @@ void write_folder(const fs::path& dir, const std::string& diagnosis, std::uint64
   std::ofstream(dir / "labels.sha256") << hash << "  labels.json\n";
   BlindTest b;
   b.name = "blind_" + std::to_string(seed), b.model.name = diagnosis, b.seed = seed;
-  b.targets = targets;
+  b.diagnosis_sha256 = base::sha256_hex(diagnosis_bytes.empty() ? diagnosis : diagnosis_bytes);
+  b.truth = std::move(truth), b.targets = targets;
   BlindResult r;
   r.sealed.hash = hash, r.labels = set.labels, r.outcomes = set.outcomes;
   write_blind_report(b, r, score_blind_test(b, r), dir);
@@ -134,6 +137,8 @@ TEST_CASE("finished blind tests pool into one score counted by hand", "[blind]")
   write_pool_report(pool, s, dir / "pool");
   const nlohmann::json j = read_json(dir / "pool" / "score.json");
   CHECK(j["diagnosis"] == "diag");
+  CHECK(j["diagnosis_sha256"] == base::sha256_hex("diag"));
+  CHECK(j["truth"] == truth_json(TruthSettings{}));
   CHECK(j["sources"].size() == 2);
   CHECK(j["sources"][1]["seed"] == 2);
   CHECK(j["score"]["null_false_positive"]["hits"] == 1);
@@ -146,6 +151,8 @@ TEST_CASE("finished blind tests pool into one score counted by hand", "[blind]")
   CHECK(md.find("[2/D1](../b/diagnoses/D1/report.md)") != std::string::npos);
   CHECK(md.find("(../a/report.md) | blind_1 | 1 |") != std::string::npos);
   CHECK(md.find("No two of these share a seed") != std::string::npos);
+  CHECK(md.find("the same diagnosis file (sha256 `" + base::sha256_hex("diag").substr(0, 12)) !=
+        std::string::npos);
 
   // A blind test of the same seed shares the calibration and its first four datasets' draws
   // with a (of four datasets); one of another seed whose datasets' seeds are a's, those draws
@@ -166,6 +173,15 @@ TEST_CASE("finished blind tests pool into one score counted by hand", "[blind]")
   fs::remove_all(dir);
 }
 
+TEST_CASE("a blind test knows its diagnosis by the sha256 of the file's bytes", "[blind]") {
+  const fs::path file = kSourceDir / "specimens" / "blind" / "tomato_blind_ci.yaml";
+  const BlindTest b = read_blind_test(config::Document::load_file(file),
+                                      material::Library(std::vector<fs::path>{}));
+  CHECK(b.diagnosis_sha256.size() == 64);
+  CHECK(b.diagnosis_sha256 == base::sha256_hex(file_text(b.diagnosis_file)));
+  CHECK(truth_json(b.truth)["set"] == nlohmann::json(b.truth.set));
+}
+
 TEST_CASE("a pool refuses what it cannot score as one", "[blind]") {
   const fs::path dir = fresh_folder("blind_pool_bad");
   const Set a = effect_and_null();
@@ -183,6 +199,24 @@ TEST_CASE("a pool refuses what it cannot score as one", "[blind]") {
   CHECK(pool({dir / "a", dir / "other"}).find("'diagnosis': expected the diagnosis of") !=
         std::string::npos);
   CHECK(pool({dir / "a", dir / "strict"}).find("'targets'") != std::string::npos);
+  // The same name, another file; the same diagnosis on truths of other settings.
+  write_folder(dir / "edited", "diag", 4, a, {}, 0, {}, "diag, edited");
+  CHECK(pool({dir / "a", dir / "edited"})
+            .find("'diagnosis_sha256': expected the diagnosis file of " + (dir / "a").string() +
+                  " (sha256 " + base::sha256_hex("diag").substr(0, 12) + "), found another") !=
+        std::string::npos);
+  TruthSettings finer;
+  finer.set = {"specimen.particle.radius=1.05 mm"};
+  write_folder(dir / "finer", "diag", 5, a, {}, 0, finer);
+  CHECK(pool({dir / "a", dir / "finer"})
+            .find("'truth.set': expected the truth settings of " + (dir / "a").string() +
+                  " ([]), found [\"specimen.particle.radius=1.05 mm\"]: a pool scores one truth "
+                  "model") != std::string::npos);
+  TruthSettings noisier;
+  noisier.noise = 0.006;
+  write_folder(dir / "noisier", "diag", 6, a, {}, 0, noisier);
+  CHECK(pool({dir / "a", dir / "noisier"}).find("'truth.noise': expected") != std::string::npos);
+  CHECK(read_blind_pool({dir / "finer"}).truth["set"][0] == "specimen.particle.radius=1.05 mm");
   CHECK(pool({dir / "a", dir / "a"}).find("found this folder twice") != std::string::npos);
   fs::copy(dir / "a", dir / "copy");
   CHECK(pool({dir / "a", dir / "copy"}).find("a copy would count its datasets twice") !=
@@ -209,6 +243,14 @@ TEST_CASE("a pool refuses what it cannot score as one", "[blind]") {
   j.erase("diagnosis");
   std::ofstream(dir / "other" / "score.json") << j.dump();
   CHECK(pool({dir / "other"}).find("'diagnosis': expected this key") != std::string::npos);
+  const nlohmann::json finer_score = read_json(dir / "finer" / "score.json");
+  for (const char* key : {"diagnosis_sha256", "truth"}) {
+    j = finer_score;
+    j.erase(key);
+    std::ofstream(dir / "finer" / "score.json") << j.dump();
+    CHECK(pool({dir / "finer"}).find(fmt::format("'{}': expected this key", key)) !=
+          std::string::npos);
+  }
   fs::remove(dir / "strict" / "score.json");
   CHECK(pool({dir / "strict"}).find("no such file") != std::string::npos);
   fs::remove_all(dir);
@@ -240,6 +282,12 @@ TEST_CASE("a pool names the key of a score.json value of the wrong type", "[blin
   CHECK(with([](J& j) {
           j["targets"] = nullptr;
         }).find("'targets': expected an object, found null") != std::string::npos);
+  CHECK(with([](J& j) {
+          j["truth"] = "1.1 mm";
+        }).find("'truth': expected an object, found \"1.1 mm\"") != std::string::npos);
+  CHECK(with([](J& j) {
+          j["diagnosis_sha256"] = 3;
+        }).find("'diagnosis_sha256': expected a string, found 3") != std::string::npos);
   CHECK(with([](J& j) {
           j["datasets"][0]["oracle"] = 5;
         }).find("'datasets[0].oracle': expected an object or null, found 5") != std::string::npos);
