@@ -60,7 +60,7 @@ std::optional<std::size_t> element(const std::string& part, std::size_t size) {
 
 }  // namespace
 
-Document Document::load_file(const std::filesystem::path& path) {
+std::string Document::read_file(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path))
     throw base::InputError({path.string()}, "", "expected a YAML file, found a folder");
   std::ifstream in(path);
@@ -68,8 +68,12 @@ Document Document::load_file(const std::filesystem::path& path) {
     throw base::InputError({path.string()}, "", "cannot read the file (does it exist?)");
   std::stringstream text;
   text << in.rdbuf();
+  return text.str();
+}
+
+Document Document::load_file(const std::filesystem::path& path) {
   // An absolute folder, so that its parent (where ../materials lives) is a real folder.
-  return load_text(text.str(), path.string(), std::filesystem::absolute(path).parent_path());
+  return load_text(read_file(path), path.string(), std::filesystem::absolute(path).parent_path());
 }
 
 std::optional<Document> Document::load_embedded(const std::string& path) {

@@ -19,6 +19,9 @@ class Document {
  public:
   /// Reads and parses a file; malformed YAML or an unreadable file is an InputError.
   static Document load_file(const std::filesystem::path& path);
+  /// The bytes of the file load_file reads, with its InputErrors (load_text of them, with the
+  /// file's absolute folder, is load_file).
+  static std::string read_file(const std::filesystem::path& path);
   /// Parses text already in memory (embedded defaults); `name` is used in messages.
   static Document load_text(const std::string& text, std::string name,
                             std::filesystem::path folder);

@@ -10,7 +10,6 @@
 #include "config/reader.h"
 #include "diagnose/blind_schema.h"
 #include "diagnose/report.h"
-#include "io/text_file.h"
 
 namespace stalk::diagnose {
 namespace {
@@ -56,6 +55,11 @@ void check_most_bowed(const BlindTest& b, const config::Reader& t,
 
 }  // namespace
 
+config::Document diagnosis_document(const BlindTest& b) {
+  return config::Document::load_text(b.diagnosis_text, b.diagnosis_file.string(),
+                                     std::filesystem::absolute(b.diagnosis_file).parent_path());
+}
+
 BlindTest read_blind_test(const config::Document& doc, const material::Library& library) {
   const config::Reader r(doc, blind_test_schema());
   BlindTest b;
@@ -65,8 +69,9 @@ BlindTest read_blind_test(const config::Document& doc, const material::Library& 
   b.diagnosis_file = b.folder / r.text("diagnosis");
   if (!std::filesystem::is_regular_file(b.diagnosis_file))
     r.fail("diagnosis", "expected a diagnosis file, found none at " + b.diagnosis_file.string());
-  b.diagnosis_sha256 = base::sha256_hex(io::read_text_file(b.diagnosis_file));
-  b.model = read_diagnosis_model(config::Document::load_file(b.diagnosis_file), library);
+  b.diagnosis_text = config::Document::read_file(b.diagnosis_file);
+  b.diagnosis_sha256 = base::sha256_hex(b.diagnosis_text);
+  b.model = read_diagnosis_model(diagnosis_document(b), library);
   for (const DiagnosisCase& c : b.model.cases)
     if (c.test.empty()) r.fail("diagnosis", "expected its load cases to name their tests");
 
@@ -149,7 +154,7 @@ BlindResult run_blind_test(const BlindTest& b, const material::Library& library,
   // The base model calibrated to the null calibration dataset first, as a user calibrates a
   // model before diagnosing it: the recalibrated parameters join every diagnosis' `set`.
   {
-    config::Document doc = config::Document::load_file(b.diagnosis_file);
+    config::Document doc = diagnosis_document(b);
     doc.apply_override("dataset=" + quoted(std::filesystem::absolute(res.sealed.calibration)));
     doc.apply_override("signatures=" + quoted(root / "calibration" / "signatures"));
     doc.apply_override(fmt::format("iterations={}", kCalibrationIterations));
@@ -171,7 +176,7 @@ BlindResult run_blind_test(const BlindTest& b, const material::Library& library,
   std::vector<Diagnosis> diagnoses;
   std::vector<DiagnosisResult> results;
   for (const std::string& id : res.sealed.ids) {
-    config::Document doc = config::Document::load_file(b.diagnosis_file);
+    config::Document doc = diagnosis_document(b);
     doc.apply_override("dataset=" + quoted(root / "datasets" / id));
     doc.apply_override("signatures=" + quoted(root / "signatures"));
     // Each load case's calibrated parameters after its own overrides (its base values may

@@ -64,8 +64,11 @@ struct Targets {
 struct BlindTest {
   std::string name, description;
   std::filesystem::path folder, diagnosis_file;
-  std::string diagnosis_sha256;  ///< of the diagnosis file's bytes, as read
-  Diagnosis model;               ///< the diagnosis file's model (read_diagnosis_model)
+  /// The diagnosis file's bytes, read once: the model, the calibration and every dataset's
+  /// diagnosis parse these (diagnosis_document), so an edit of the file during a run changes
+  /// none of them, and diagnosis_sha256 is the hash of what ran.
+  std::string diagnosis_text, diagnosis_sha256;
+  Diagnosis model;  ///< the diagnosis file's model (read_diagnosis_model)
   TruthSettings truth;
   std::vector<const EffectInfo*> effects;  ///< truths in the diagnosis' effects
   std::vector<const EffectInfo*> outside;  ///< truths not in them
@@ -114,6 +117,9 @@ struct SealedSet {
 /// when run again) and writes labels.json and labels.sha256 before them.
 SealedSet make_truth_datasets(const BlindTest& b, const material::Library& library,
                               const std::filesystem::path& out, const DiagnosisControl& control);
+
+/// The diagnosis file as the blind test read it (BlindTest::diagnosis_text), parsed afresh.
+config::Document diagnosis_document(const BlindTest& b);
 
 /// The truth model's diagnosis: the diagnosis' base model with truth.set on every load case, no
 /// replicate parameter (the truth's specimens scatter instead) and no resolution runs.

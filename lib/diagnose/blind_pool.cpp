@@ -111,6 +111,28 @@ struct ScoreReader {
     return r;
   }
 
+  /// "truth": every key truth_json writes, each a number, or a list of text (set) or of
+  /// numbers (the moistures).
+  json truth(const json& j) const {
+    const json& t = object(j, "", "truth");
+    const json keys = truth_json(TruthSettings{});
+    for (const auto& [key, value] : keys.items()) {
+      if (!value.is_array()) {
+        (void)number(t, "truth", key);
+      } else if (key == "set") {
+        (void)texts(t, "truth", key);
+      } else {
+        const json& list = array(t, "truth", key);
+        for (std::size_t k = 0; k < list.size(); ++k)
+          if (!list[k].is_number()) wrong(fmt::format("truth.{}[{}]", key, k), "a number", list[k]);
+      }
+    }
+    for (const auto& [key, value] : t.items())
+      if (!keys.contains(key))
+        fail(file, "truth." + key, "expected one of the truth settings, found an unknown key");
+    return t;
+  }
+
   BlindOutcome outcome(const json& d, const std::string& path) const {
     BlindOutcome o;
     o.id = text(d, path, "id");
@@ -136,17 +158,25 @@ struct ScoreReader {
   }
 };
 
-/// The first key, in order, whose value differs between the objects a and b ("" when none).
-std::string first_difference(const json& a, const json& b) {
-  for (const auto& [key, value] : a.items())
-    if (!b.contains(key) || b.at(key) != value) return key;
-  for (const auto& [key, value] : b.items())
-    if (!a.contains(key)) return key;
-  return "";
+/// Two truth values alike: numbers to a relative 1e-9 (a length given in mm and one in µm
+/// convert to metres that differ in the last digits), lists element by element, text as
+/// written.
+bool alike(const json& a, const json& b) {
+  if (a.is_number() && b.is_number()) {
+    const double x = a.get<double>(), y = b.get<double>();
+    return std::abs(x - y) <= 1e-9 * std::max(std::abs(x), std::abs(y));
+  }
+  if (a.is_array() && b.is_array())
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), alike);
+  return a == b;
 }
 
-std::string value_text(const json& j, const std::string& key) {
-  return j.contains(key) ? j.at(key).dump() : std::string("none");
+/// The first key, alphabetically, whose value differs between two truth objects of the same
+/// keys ("" when none).
+std::string first_difference(const json& a, const json& b) {
+  for (const auto& [key, value] : a.items())
+    if (!alike(value, b.at(key))) return key;
+  return "";
 }
 
 PoolSource read_source(const fs::path& folder, BlindPool& pool) {
@@ -159,7 +189,7 @@ PoolSource read_source(const fs::path& folder, BlindPool& pool) {
   src.hash = in.text(j, "", "labels_sha256");
   const std::string diagnosis = in.text(j, "", "diagnosis");
   src.diagnosis_sha256 = in.text(j, "", "diagnosis_sha256");
-  src.truth = in.object(j, "", "truth");
+  src.truth = in.truth(j);
   const Targets targets = in.targets(j);
   if (pool.sources.empty()) {
     pool.diagnosis = diagnosis, pool.diagnosis_sha256 = src.diagnosis_sha256;
@@ -171,15 +201,16 @@ PoolSource read_source(const fs::path& folder, BlindPool& pool) {
   } else if (src.diagnosis_sha256 != pool.diagnosis_sha256) {
     fail(in.file, "diagnosis_sha256",
          fmt::format("expected the diagnosis file of {} (sha256 {}), found another of the same "
-                     "name (sha256 {}): a pool scores one diagnosis",
+                     "name (sha256 {}): the file was edited between the runs; a pool scores one "
+                     "diagnosis, so pool each version apart",
                      pool.sources.front().folder.string(), pool.diagnosis_sha256.substr(0, 12),
                      src.diagnosis_sha256.substr(0, 12)));
   } else if (const std::string key = first_difference(pool.truth, src.truth); !key.empty()) {
     fail(in.file, "truth." + key,
          fmt::format("expected the truth settings of {} ({}), found {}: a pool scores one truth "
                      "model; pool the blind tests of each truth apart",
-                     pool.sources.front().folder.string(), value_text(pool.truth, key),
-                     value_text(src.truth, key)));
+                     pool.sources.front().folder.string(), pool.truth.at(key).dump(),
+                     src.truth.at(key).dump()));
   } else if (targets != pool.targets) {
     fail(in.file, "targets",
          fmt::format("expected the targets of {}, found others: a pool scores one set of targets",
@@ -272,8 +303,9 @@ void write_pool_report(const BlindPool& pool, const BlindScore& s, const fs::pat
   std::string md = fmt::format("# Blind tests of diagnosis {}, pooled\n\n", pool.diagnosis);
   md += fmt::format(
       "{} blind tests, {} datasets; a dataset's id is its blind test's number and its own id. "
-      "Every one ran the same diagnosis file (sha256 `{}`) on truths of the same settings "
-      "(`{}`). Blind tests of different seeds draw their calibration and their datasets' "
+      "The diagnosis file's sha256 is `{}` and the truth settings are `{}` (lengths in "
+      "metres) in every one. Blind tests of different seeds draw their calibration and their "
+      "datasets' "
       "specimens independently.{}\n\n",
       pool.sources.size(), pool.labels.size(), pool.diagnosis_sha256.substr(0, 12),
       pool.truth.dump(),

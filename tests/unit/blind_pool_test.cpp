@@ -49,7 +49,7 @@ struct Set {
 /// blind tests of one seed share their datasets' seeds by position, as truth.cpp draws them.
 void write_folder(const fs::path& dir, const std::string& diagnosis, std::uint64_t seed,
                   const Set& set, Targets targets = {}, std::uint64_t draws = 0,
-                  TruthSettings truth = {}, std::string diagnosis_bytes = "") {
+                  TruthSettings truth = {}, const std::string& diagnosis_bytes = "") {
   fs::create_directories(dir);
   nlohmann::json labels = nlohmann::json::array();
   for (std::size_t k = 0; k < set.labels.size(); ++k) {
@@ -151,7 +151,7 @@ TEST_CASE("finished blind tests pool into one score counted by hand", "[blind]")
   CHECK(md.find("[2/D1](../b/diagnoses/D1/report.md)") != std::string::npos);
   CHECK(md.find("(../a/report.md) | blind_1 | 1 |") != std::string::npos);
   CHECK(md.find("No two of these share a seed") != std::string::npos);
-  CHECK(md.find("the same diagnosis file (sha256 `" + base::sha256_hex("diag").substr(0, 12)) !=
+  CHECK(md.find("The diagnosis file's sha256 is `" + base::sha256_hex("diag").substr(0, 12)) !=
         std::string::npos);
 
   // A blind test of the same seed shares the calibration and its first four datasets' draws
@@ -179,7 +179,11 @@ TEST_CASE("a blind test knows its diagnosis by the sha256 of the file's bytes", 
                                       material::Library(std::vector<fs::path>{}));
   CHECK(b.diagnosis_sha256.size() == 64);
   CHECK(b.diagnosis_sha256 == base::sha256_hex(file_text(b.diagnosis_file)));
-  CHECK(truth_json(b.truth)["set"] == nlohmann::json(b.truth.set));
+  const nlohmann::json truth = truth_json(b.truth);
+  CHECK(truth["set"][0] == "specimen.particle.radius=1.1 mm");
+  CHECK(truth["toe"].get<double>() == 5e-5);  // 0.05 mm, in metres
+  CHECK(truth["specimens"] == 4);
+  CHECK(truth["moisture"].empty());
 }
 
 TEST_CASE("a pool refuses what it cannot score as one", "[blind]") {
@@ -217,6 +221,19 @@ TEST_CASE("a pool refuses what it cannot score as one", "[blind]") {
   write_folder(dir / "noisier", "diag", 6, a, {}, 0, noisier);
   CHECK(pool({dir / "a", dir / "noisier"}).find("'truth.noise': expected") != std::string::npos);
   CHECK(read_blind_pool({dir / "finer"}).truth["set"][0] == "specimen.particle.radius=1.05 mm");
+  // Two seeds of one truth other than the default pool, its lengths alike to 1e-9 (a toe of
+  // 0.05 mm and one of 50 µm).
+  TruthSettings wet = noisier, wet_um = noisier;
+  wet.toe = 0.05e-3, wet_um.toe = 50 * 1e-6;
+  REQUIRE(wet.toe != wet_um.toe);
+  wet.moisture = wet_um.moisture = {0.7, 0.8};
+  write_folder(dir / "wet", "diag", 7, a, {}, 0, wet);
+  write_folder(dir / "wet_um", "diag", 8, a, {}, 0, wet_um);
+  CHECK(read_blind_pool({dir / "wet", dir / "wet_um"}).sources.size() == 2);
+  wet_um.moisture = {0.7, 0.9};
+  write_folder(dir / "wet_um", "diag", 8, a, {}, 0, wet_um);
+  CHECK(pool({dir / "wet", dir / "wet_um"}).find("'truth.moisture': expected") !=
+        std::string::npos);
   CHECK(pool({dir / "a", dir / "a"}).find("found this folder twice") != std::string::npos);
   fs::copy(dir / "a", dir / "copy");
   CHECK(pool({dir / "a", dir / "copy"}).find("a copy would count its datasets twice") !=
@@ -288,6 +305,20 @@ TEST_CASE("a pool names the key of a score.json value of the wrong type", "[blin
   CHECK(with([](J& j) {
           j["diagnosis_sha256"] = 3;
         }).find("'diagnosis_sha256': expected a string, found 3") != std::string::npos);
+  CHECK(with([](J& j) {
+          j["truth"]["noise"] = "low";
+        }).find("'truth.noise': expected a finite number, found \"low\"") != std::string::npos);
+  CHECK(with([](J& j) {
+          j["truth"]["set"][0] = 1;
+        }).find("'truth.set[0]': expected a string, found 1") != std::string::npos);
+  CHECK(with([](J& j) {
+          j["truth"]["moisture"] = {0.5, nullptr};
+        }).find("'truth.moisture[1]': expected a number, found null") != std::string::npos);
+  CHECK(with([](J& j) { j["truth"].erase("toe"); }).find("'truth.toe': expected this key") !=
+        std::string::npos);
+  CHECK(with([](J& j) {
+          j["truth"]["grit"] = 1;
+        }).find("'truth.grit': expected one of the truth settings") != std::string::npos);
   CHECK(with([](J& j) {
           j["datasets"][0]["oracle"] = 5;
         }).find("'datasets[0].oracle': expected an object or null, found 5") != std::string::npos);
