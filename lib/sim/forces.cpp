@@ -327,6 +327,7 @@ double Simulation::gather_block(std::size_t begin, std::size_t end) {
     }
     for (std::uint32_t e = contact_offset_[p]; e < contact_offset_[p + 1]; ++e) {
       const std::uint32_t k = contact_entry_[e] >> 1, side = contact_entry_[e] & 1U;
+      if (!(contacts_.overlap[k] > 0)) continue;  // apart (most rows): the row holds zeros
       f += kSideSign[side] * contacts_.force[k], t += contact_torque[side][k];
       if (const double c = contacts_.rolling[k]; c > 0)
         capacity += c * (r - 0.5 * contacts_.overlap[k]);
