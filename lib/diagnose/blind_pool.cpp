@@ -84,6 +84,17 @@ struct ScoreReader {
     }
     return r;
   }
+  /// A list of numbers.
+  std::vector<double> numbers(const json& j, const std::string& path,
+                              const std::string& key) const {
+    std::vector<double> r;
+    const json& v = array(j, path, key);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (!v[k].is_number()) wrong(fmt::format("{}[{}]", at(path, key), k), "a number", v[k]);
+      r.push_back(v[k].get<double>());
+    }
+    return r;
+  }
   /// A whole number ≥ 0.
   std::uint64_t count(const json& j, const std::string& path, const std::string& key) const {
     const json& v = member(j, path, key);
@@ -122,9 +133,7 @@ struct ScoreReader {
       } else if (key == "set") {
         (void)texts(t, "truth", key);
       } else {
-        const json& list = array(t, "truth", key);
-        for (std::size_t k = 0; k < list.size(); ++k)
-          if (!list[k].is_number()) wrong(fmt::format("truth.{}[{}]", key, k), "a number", list[k]);
+        (void)numbers(t, "truth", key);
       }
     }
     for (const auto& [key, value] : t.items())
@@ -305,8 +314,7 @@ void write_pool_report(const BlindPool& pool, const BlindScore& s, const fs::pat
       "{} blind tests, {} datasets; a dataset's id is its blind test's number and its own id. "
       "The diagnosis file's sha256 is `{}` and the truth settings are `{}` (lengths in "
       "metres) in every one. Blind tests of different seeds draw their calibration and their "
-      "datasets' "
-      "specimens independently.{}\n\n",
+      "datasets' specimens independently.{}\n\n",
       pool.sources.size(), pool.labels.size(), pool.diagnosis_sha256.substr(0, 12),
       pool.truth.dump(),
       pool.shared.empty()
