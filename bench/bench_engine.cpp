@@ -3,9 +3,14 @@
 // of steps, tool motion; bench/yade/README.md). The scene file comes from
 //   bench/yade/make_scene.py out/default --out out/default/scene.json
 // and is passed as STALK_BENCH_SCENE (default: out/default/scene.json). Counters:
-// particle_steps/s and bond_updates/s, for 1 and 2 threads.
+// particle_steps/s and bond_updates/s, for 1 and 2 threads (BM_BendDefault), and the two
+// thread counts interleaved in one run (BM_BendInterleaved).
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <numeric>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
@@ -105,5 +110,64 @@ void BM_BendDefault(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(steps);
 }
 BENCHMARK(BM_BendDefault)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+// The same run once, its steps in slices of kSlice taken alternately on 1 and on 2 threads
+// (the results do not depend on the thread count, so the run is BM_BendDefault's, bit for
+// bit). On a host whose speed drifts over seconds, two runs one after the other can differ by
+// a factor of two; slices a few milliseconds apart see the same host, and each thread count
+// sees every stage of the run. Counters: particle-steps/s on each thread count over its
+// slices, and two threads over one, as the ratio of the totals and as the median of the
+// ratios of neighbouring slices (each 2-thread slice against the mean of the 1-thread slices
+// on its two sides).
+void BM_BendInterleaved(benchmark::State& state) {
+  const BenchScene& sc = scene();
+  if (!sc.ok) {
+    state.SkipWithError("no scene: run bench/yade/make_scene.py out/default first");
+    return;
+  }
+  constexpr long kSlice = 250;
+  const long steps = sc.j["n_steps"];
+  std::vector<double> seconds[2];
+  long stepped[2] = {0, 0};
+  double force = 0;
+  std::size_t n = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    sim::Simulation sim = make(sc.j, 1);
+    state.ResumeTiming();
+    seconds[0].clear(), seconds[1].clear();
+    stepped[0] = stepped[1] = 0;
+    for (long done = 0, slice = 0; done < steps; done += kSlice, ++slice) {
+      const int t = static_cast<int>(slice % 2);
+      const long m = std::min(kSlice, steps - done);
+      sim.set_threads(t + 1);
+      const auto start = std::chrono::steady_clock::now();
+      sim.run(m);
+      stepped[t] += m;
+      seconds[t].push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    state.PauseTiming();
+    n = sim.particles().size();
+    for (const auto& t : sim.tools())
+      if (t.name() == "indenter") force = t.sensor().force.norm();
+    state.ResumeTiming();
+  }
+  const auto total = [](const std::vector<double>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0);
+  };
+  const double rate1 = static_cast<double>(n) * stepped[0] / total(seconds[0]);
+  const double rate2 = static_cast<double>(n) * stepped[1] / total(seconds[1]);
+  std::vector<double> ratios;  // slice 2k + 1 (two threads) against slices 2k and 2k + 2
+  for (std::size_t k = 0; k + 1 < seconds[0].size() && k < seconds[1].size(); ++k)
+    ratios.push_back(0.5 * (seconds[0][k] + seconds[0][k + 1]) / seconds[1][k]);
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  state.counters["particle_steps/s_1_thread"] = rate1;
+  state.counters["particle_steps/s_2_threads"] = rate2;
+  state.counters["2_over_1"] = rate2 / rate1;
+  state.counters["2_over_1_median_slice"] = ratios.empty() ? 0.0 : ratios[ratios.size() / 2];
+  state.counters["indenter_force_N"] = force;
+}
+BENCHMARK(BM_BendInterleaved)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

@@ -18,12 +18,15 @@ out="$root/out/bench"
 # shared host whose speed drifts from one run to the next: one pair of runs is not a
 # measurement. So the engines run in ROUNDS rounds (default 1), each engine after a pause, the
 # order alternating from round to round (STALK_FIRST=yade starts with YADE), and the ratios
-# are printed per round, then as their median and range.
+# are printed per round, then as their median and range. stalkdem's two threads over its one
+# thread are also measured within one run (BM_BendInterleaved: slices of the run alternately on
+# 1 and 2 threads), which the host's drift touches far less than two runs in a row.
 rounds="${ROUNDS:-1}"
 run_ours() {
   sleep "${PAUSE:-20}"
-  STALK_BENCH_SCENE="$out/scene.json" "$build/bench/stalk_bench" --benchmark_filter=BendDefault \
-    --benchmark_format=json >"$out/stalk_bench_$1.json"
+  STALK_BENCH_SCENE="$out/scene.json" "$build/bench/stalk_bench" \
+    --benchmark_filter='BendDefault|BendInterleaved' --benchmark_format=json \
+    >"$out/stalk_bench_$1.json"
 }
 run_yade() {
   sleep "${PAUSE:-20}"

@@ -26,21 +26,26 @@ double contact_energy(const contact::ContactForces& f, double overlap, const Vec
 }  // namespace
 
 void Simulation::interaction_blocks() {
-  for_blocks(bonds_.size(),
-             [&](std::size_t b, std::size_t i, std::size_t e) { bond_block(b, i, e); });
-  for_blocks(contacts_.size(),
-             [&](std::size_t b, std::size_t i, std::size_t e) { contact_block(b, i, e); });
-  for_blocks(tool_contacts_.size(),
-             [&](std::size_t b, std::size_t i, std::size_t e) { tool_contact_block(b, i, e); });
+  // The blocks of each pass shared out as they are done: a thread that finishes its bonds early
+  // (the other one slowed by its host, or by the serial part before) goes on with its contacts.
+  for_blocks_shared(bonds_.size(), bond_claims_.data(), pass_,
+                    [&](std::size_t b, std::size_t i, std::size_t e) { bond_block(b, i, e); });
+  for_blocks_shared(contacts_.size(), contact_claims_.data(), pass_,
+                    [&](std::size_t b, std::size_t i, std::size_t e) { contact_block(b, i, e); });
+  for_blocks_shared(
+      tool_contacts_.size(), tool_claims_.data(), pass_,
+      [&](std::size_t b, std::size_t i, std::size_t e) { tool_contact_block(b, i, e); });
 }
 
 void Simulation::compute_forces() {
+  ++pass_;
   parallel_region(settings_.n_threads, [&] { interaction_blocks(); });
   finish_interactions();
   parallel_region(settings_.n_threads, [&] {
-    for_blocks(particles_.size(), [&](std::size_t blk, std::size_t begin, std::size_t end) {
-      part_.rolling[blk] = gather_block(begin, end);
-    });
+    for_blocks_shared(particles_.size(), gather_claims_.data(), pass_,
+                      [&](std::size_t blk, std::size_t begin, std::size_t end) {
+                        part_.rolling[blk] = gather_block(begin, end);
+                      });
   });
 }
 

@@ -141,12 +141,14 @@ void Simulation::step() {
   // One team for the whole step: the serial parts run on one thread between barriers, and an
   // error there (a diverging run) is carried out of the region and rethrown.
   std::exception_ptr failure;
+  ++pass_;
   parallel_region(settings_.n_threads, [&] {
     // 1–2: half kick and drift, fused per particle.
-    for_blocks(particles_.size(), [&](std::size_t blk, std::size_t begin, std::size_t end) {
-      part_.kick[blk] = kick_block(begin, end);
-      drift_block(blk, begin, end);
-    });
+    for_blocks_shared(particles_.size(), drift_claims_.data(), pass_,
+                      [&](std::size_t blk, std::size_t begin, std::size_t end) {
+                        part_.kick[blk] = kick_block(begin, end);
+                        drift_block(blk, begin, end);
+                      });
 #pragma omp barrier
 #pragma omp single
     {
@@ -168,10 +170,11 @@ void Simulation::step() {
 #pragma omp barrier
     // ... then the sum on each particle fused with the second half kick (5); the interactions'
     // partial sums and break events are collected after the region (nothing here reads them).
-    for_blocks(particles_.size(), [&](std::size_t blk, std::size_t begin, std::size_t end) {
-      part_.rolling[blk] = gather_block(begin, end);
-      part_.kick[blk] = kick_block(begin, end);
-    });
+    for_blocks_shared(particles_.size(), gather_claims_.data(), pass_,
+                      [&](std::size_t blk, std::size_t begin, std::size_t end) {
+                        part_.rolling[blk] = gather_block(begin, end);
+                        part_.kick[blk] = kick_block(begin, end);
+                      });
   });
   if (failure) std::rethrow_exception(failure);
   finish_interactions();
@@ -184,6 +187,11 @@ void Simulation::step() {
   ++step_;
   if (settings_.stability_interval > 0 && step_ % settings_.stability_interval == 0)
     check_stability();
+}
+
+void Simulation::set_threads(int n_threads) {
+  if (n_threads < 1) throw std::invalid_argument("threads must be at least 1");
+  settings_.n_threads = n_threads;
 }
 
 void Simulation::check_stability() {
@@ -226,6 +234,9 @@ void Simulation::size_partials() {
   grow(part_.bond_released, nb), grow(part_.bond_damped, nb), grow(part_.n_broken, nb);
   grow(part_.contact, n_blocks(contacts_.i.capacity()));
   grow(part_.tool, n_blocks(tool_contacts_.particle.capacity()));
+  drift_claims_.reserve(np), gather_claims_.reserve(np), bond_claims_.reserve(nb);
+  contact_claims_.reserve(n_blocks(contacts_.i.capacity()));
+  tool_claims_.reserve(n_blocks(tool_contacts_.particle.capacity()));
   if (stability_rows_.stiffness_t.size() != particles_.size())
     stability_rows_.reset(particles_.size());
 }

@@ -26,6 +26,7 @@
 #include "bond/parallel_bond_lanes.h"
 #include "contact/hertz_mindlin_lanes.h"
 #include "neighbor/verlet_list.h"
+#include "sim/blocks.h"
 #include "sim/energy.h"
 #include "sim/material_table.h"
 #include "sim/settings.h"
@@ -90,6 +91,9 @@ class Simulation {
 
   void step();
   void run(std::int64_t n_steps);
+  /// OpenMP threads of the next steps (≥ 1). The results do not depend on it, so a run may
+  /// change it between steps (bench/bench_engine.cpp alternates 1 and 2 in one run).
+  void set_threads(int n_threads);
 
   // State.
   const store::ParticleStore& particles() const { return particles_; }
@@ -211,6 +215,11 @@ class Simulation {
   } part_;
   std::vector<std::uint8_t> broke_;
   double max_drift_sq_ = 0.0;
+
+  // Each parallel pass's blocks, shared out as they are done (blocks.h), and the number of the
+  // present passes, counted up before each parallel region (a step's, or compute_forces').
+  BlockClaims drift_claims_, bond_claims_, contact_claims_, tool_claims_, gather_claims_;
+  std::uint64_t pass_ = 0;
 
   // Accumulated work and dissipation.
   Energy accumulated_;

@@ -1,5 +1,6 @@
 // Verification 9: one thread and two threads give identical results, bit for bit — the default
-// specimen pulled apart by grips until bonds break, and (with tools) pressed by a moving tool.
+// specimen pulled apart by grips until bonds break, and (with tools) pressed by a moving tool;
+// and so does a run whose thread count changes between steps.
 #include <algorithm>
 
 #include "sim_support.h"
@@ -62,6 +63,29 @@ TEST_CASE("One and two threads pull the default specimen apart identically",
                          same_bits(one.motion().velocity, two.motion().velocity);
   record_verification("9 threads", "tension to failure, 1 vs 2 threads",
                       "bitwise equality of all columns", 0.0, identical ? 0.0 : 1.0);
+}
+
+TEST_CASE("A run whose thread count changes between steps, odd teams included, matches one thread",
+          "[verification][threads]") {
+  // Which thread does a block changes from step to step (blocks.h); the blocks and the order of
+  // every sum do not. Teams of 3 take a pair and a thread alone.
+  auto one = default_specimen(1);
+  auto mixed = default_specimen(3);
+  pull(one);
+  const auto [a, b] = ends(mixed, 3e-3);
+  mixed.add_grip("fixed end", a, Vec3::Zero());
+  mixed.add_grip("pulled end", b, {0, 0, 2.0});
+  const int teams[] = {3, 2, 1, 4};
+  for (int k = 0; k < 15; ++k) {
+    mixed.set_threads(teams[k % 4]);
+    mixed.run(100);
+  }
+  REQUIRE(one.n_broken_bonds() > 0);
+  CHECK(one.n_broken_bonds() == mixed.n_broken_bonds());
+  CHECK(same_bits(one.particles().position, mixed.particles().position));
+  CHECK(same_bits(one.motion().angular_velocity, mixed.motion().angular_velocity));
+  CHECK(same_bits(one.bond_state().break_time, mixed.bond_state().break_time));
+  CHECK(one.energy().balance() == mixed.energy().balance());
 }
 
 /// Returns the most contacts the blade had at once (at 2 m/s it knocks particles clear, so at
