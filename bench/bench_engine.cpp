@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
-#include <numeric>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -114,11 +113,11 @@ BENCHMARK(BM_BendDefault)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime
 // The same run once, its steps in slices of kSlice taken alternately on 1 and on 2 threads
 // (the results do not depend on the thread count, so the run is BM_BendDefault's, bit for
 // bit). On a host whose speed drifts over seconds, two runs one after the other can differ by
-// a factor of two; slices a few milliseconds apart see the same host, and each thread count
+// a factor of two; slices tens of milliseconds apart see the same host, and each thread count
 // sees every stage of the run. Counters: particle-steps/s on each thread count over its
 // slices, and two threads over one, as the ratio of the totals and as the median of the
-// ratios of neighbouring slices (each 2-thread slice against the mean of the 1-thread slices
-// on its two sides).
+// ratios of neighbouring slices (each 2-thread slice's time per step against the mean of the
+// 1-thread slices' on its two sides).
 void BM_BendInterleaved(benchmark::State& state) {
   const BenchScene& sc = scene();
   if (!sc.ok) {
@@ -127,16 +126,18 @@ void BM_BendInterleaved(benchmark::State& state) {
   }
   constexpr long kSlice = 250;
   const long steps = sc.j["n_steps"];
-  std::vector<double> seconds[2];
+  std::vector<double> per_step[2];  // s per step, of each slice
   long stepped[2] = {0, 0};
+  double total_time[2] = {0, 0};
   double force = 0;
   std::size_t n = 0;
   for (auto _ : state) {
     state.PauseTiming();
     sim::Simulation sim = make(sc.j, 1);
     state.ResumeTiming();
-    seconds[0].clear(), seconds[1].clear();
+    per_step[0].clear(), per_step[1].clear();
     stepped[0] = stepped[1] = 0;
+    total_time[0] = total_time[1] = 0;
     for (long done = 0, slice = 0; done < steps; done += kSlice, ++slice) {
       const int t = static_cast<int>(slice % 2);
       const long m = std::min(kSlice, steps - done);
@@ -144,23 +145,22 @@ void BM_BendInterleaved(benchmark::State& state) {
       const auto start = std::chrono::steady_clock::now();
       sim.run(m);
       stepped[t] += m;
-      seconds[t].push_back(
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      const double took =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      total_time[t] += took;
+      per_step[t].push_back(took / static_cast<double>(m));
     }
-    state.PauseTiming();
     n = sim.particles().size();
     for (const auto& t : sim.tools())
       if (t.name() == "indenter") force = t.sensor().force.norm();
-    state.ResumeTiming();
   }
-  const auto total = [](const std::vector<double>& v) {
-    return std::accumulate(v.begin(), v.end(), 0.0);
+  const auto rate = [&](int t) {
+    return static_cast<double>(n) * static_cast<double>(stepped[t]) / total_time[t];
   };
-  const double rate1 = static_cast<double>(n) * stepped[0] / total(seconds[0]);
-  const double rate2 = static_cast<double>(n) * stepped[1] / total(seconds[1]);
+  const double rate1 = rate(0), rate2 = rate(1);
   std::vector<double> ratios;  // slice 2k + 1 (two threads) against slices 2k and 2k + 2
-  for (std::size_t k = 0; k + 1 < seconds[0].size() && k < seconds[1].size(); ++k)
-    ratios.push_back(0.5 * (seconds[0][k] + seconds[0][k + 1]) / seconds[1][k]);
+  for (std::size_t k = 0; k + 1 < per_step[0].size() && k < per_step[1].size(); ++k)
+    ratios.push_back(0.5 * (per_step[0][k] + per_step[0][k + 1]) / per_step[1][k]);
   std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
   state.counters["particle_steps/s_1_thread"] = rate1;
   state.counters["particle_steps/s_2_threads"] = rate2;

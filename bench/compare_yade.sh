@@ -24,9 +24,11 @@ out="$root/out/bench"
 rounds="${ROUNDS:-1}"
 run_ours() {
   sleep "${PAUSE:-20}"
+  STALK_BENCH_SCENE="$out/scene.json" "$build/bench/stalk_bench" --benchmark_filter=BendDefault \
+    --benchmark_format=json >"$out/stalk_bench_$1.json"
+  sleep "${PAUSE:-20}"
   STALK_BENCH_SCENE="$out/scene.json" "$build/bench/stalk_bench" \
-    --benchmark_filter='BendDefault|BendInterleaved' --benchmark_format=json \
-    >"$out/stalk_bench_$1.json"
+    --benchmark_filter=BendInterleaved --benchmark_format=json >"$out/stalk_interleaved_$1.json"
 }
 run_yade() {
   sleep "${PAUSE:-20}"

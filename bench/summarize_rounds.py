@@ -3,21 +3,21 @@
 two runs, and from one run interleaving the two, where the output has it); then the median and
 range of each ratio over the rounds.
 
-    summarize_rounds.py OUT ROUNDS   (OUT holds stalk_bench_R.json and yade_R.txt, R = 1..ROUNDS)
+    summarize_rounds.py OUT ROUNDS   (OUT holds stalk_bench_R.json and yade_R.txt, R = 1..ROUNDS,
+                                      and stalk_interleaved_R.json where the round ran it)
 """
 import json
+import os
 import statistics
 import sys
 
 
 def read_round(out, r):
     with open(f"{out}/stalk_bench_{r}.json") as f:
-        runs = json.load(f)["benchmarks"]
-    ours = {int(b["name"].split("/")[1]): b for b in runs
-            if b["name"].startswith("BM_BendDefault/")}
-    interleaved = [b for b in runs if b["name"].startswith("BM_BendInterleaved")]
-    if interleaved:
-        ours["interleaved"] = interleaved[0]
+        ours = {int(b["name"].split("/")[1]): b for b in json.load(f)["benchmarks"]}
+    if os.path.exists(f"{out}/stalk_interleaved_{r}.json"):
+        with open(f"{out}/stalk_interleaved_{r}.json") as f:
+            ours["interleaved"] = json.load(f)["benchmarks"][0]
     yade = {}
     with open(f"{out}/yade_{r}.txt") as f:
         for line in f:

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -28,16 +29,18 @@ void parallel_region(int n_threads, F&& f) {
   f();
 }
 
-/// One block's claim for for_blocks_shared: the number of the pass that took it. A cache line
-/// each, so that two threads claiming at the two ends of a range do not share one.
+/// One block's claim for for_blocks_shared: the number of the pass that took it (0: none yet).
+/// A cache line each, so that two threads claiming at the two ends of a run do not share one.
 struct alignas(64) BlockClaim {
   std::atomic<std::uint64_t> pass{0};
 };
 
-/// The claims of one loop's blocks; sized outside the step loop (a new array starts unclaimed).
+/// The claims of one loop's blocks. grow_to re-creates the array, unclaimed, when it is too
+/// short; the step loop calls it where its stores grow (the rebuild, on one thread between
+/// barriers), so it allocates no more often than they do.
 class BlockClaims {
  public:
-  void reserve(std::size_t n_blocks) {
+  void grow_to(std::size_t n_blocks) {
     if (n_blocks > claims_.size()) claims_ = std::vector<BlockClaim>(n_blocks);
   }
   BlockClaim* data() { return claims_.data(); }
@@ -48,36 +51,40 @@ class BlockClaims {
 
 /// Inside parallel_region: f(block, begin, end) for every block of [0, n), no barrier at the
 /// end, the blocks shared out as they are done rather than fixed in advance. The team is taken
-/// in pairs, each pair given a contiguous run of blocks (the last thread of an odd team a run of
-/// its own); of a pair, one thread works up from the run's first block and the other down from
-/// its last, each claiming a block before it does it, until they meet. So a thread keeps the
+/// in pairs (the last thread of an odd team alone), and each pair, or the lone thread, given a
+/// contiguous run of blocks in proportion to its threads. Of a pair, one thread works up from
+/// the run's first block and the other down from its last, each claiming a block before it
+/// does it, until they meet; the lone thread does its run in order. So a thread keeps the
 /// neighbouring blocks of the step before (the same spheres and rows in its cache), and the
-/// faster one takes more of the run. `pass` must differ from every earlier pass over the same
-/// claims (a counter), and claims must hold n_blocks(n) entries. Without a team the blocks are
-/// done in order, with no claims.
+/// faster of a pair takes more of the run. `pass` must be above 0 and differ from every
+/// earlier pass over the same claims (a counter), and claims must hold n_blocks(n) entries.
+/// Without a team the blocks are done in order, with no claims.
 template <class F>
 void for_blocks_shared(std::size_t n, BlockClaim* claims, std::uint64_t pass, F&& f) {
+  assert(pass > 0);
   const std::size_t nb = n_blocks(n);
   const int team = omp_get_num_threads(), me = omp_get_thread_num();
-  const auto pairs = static_cast<std::size_t>((team + 1) / 2);
-  const auto pair = static_cast<std::size_t>(me / 2);
-  const std::size_t first = nb * pair / pairs, last = nb * (pair + 1) / pairs;
-  const auto run = [&](std::size_t b) {
+  const int lead = me - me % 2;  // the pair's first thread
+  const auto share = [&](int t) {
+    return nb * static_cast<std::size_t>(std::min(t, team)) / static_cast<std::size_t>(team);
+  };
+  const std::size_t first = share(lead), last = share(lead + 2);
+  const auto work = [&](std::size_t b) {
     const std::size_t begin = b * kBlock;
     f(b, begin, std::min(n, begin + kBlock));
   };
   const auto take = [&](std::size_t b) {
     return claims[b].pass.exchange(pass, std::memory_order_relaxed) != pass;
   };
-  if ((me ^ 1) >= team) {  // alone in its run
+  if (lead + 1 >= team) {  // alone in its run
     for (std::size_t b = first; b < last; ++b)
-      run(b);
-  } else if (me % 2 == 0) {
+      work(b);
+  } else if (me == lead) {
     for (std::size_t b = first; b < last && take(b); ++b)
-      run(b);
+      work(b);
   } else {
     for (std::size_t b = last; b > first && take(b - 1); --b)
-      run(b - 1);
+      work(b - 1);
   }
 }
 

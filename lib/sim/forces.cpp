@@ -26,8 +26,9 @@ double contact_energy(const contact::ContactForces& f, double overlap, const Vec
 }  // namespace
 
 void Simulation::interaction_blocks() {
-  // The blocks of each pass shared out as they are done: a thread that finishes its bonds early
-  // (the other one slowed by its host, or by the serial part before) goes on with its contacts.
+  // The blocks of each pass shared out as they are done (blocks.h): the thread its host runs
+  // faster, or the one that did not run the serial part before, takes more of the bond blocks,
+  // and of the contact blocks after them.
   for_blocks_shared(bonds_.size(), bond_claims_.data(), pass_,
                     [&](std::size_t b, std::size_t i, std::size_t e) { bond_block(b, i, e); });
   for_blocks_shared(contacts_.size(), contact_claims_.data(), pass_,

@@ -163,7 +163,7 @@ void Simulation::step() {
       } catch (...) {
         failure = std::current_exception();
       }
-    }  // the implicit barrier of single publishes `failure` to the team
+    }  // the implicit barrier of single publishes `failure`, and any claims it re-created
     if (failure) return;
     // 4: interactions, ...
     interaction_blocks();
@@ -234,9 +234,9 @@ void Simulation::size_partials() {
   grow(part_.bond_released, nb), grow(part_.bond_damped, nb), grow(part_.n_broken, nb);
   grow(part_.contact, n_blocks(contacts_.i.capacity()));
   grow(part_.tool, n_blocks(tool_contacts_.particle.capacity()));
-  drift_claims_.reserve(np), gather_claims_.reserve(np), bond_claims_.reserve(nb);
-  contact_claims_.reserve(n_blocks(contacts_.i.capacity()));
-  tool_claims_.reserve(n_blocks(tool_contacts_.particle.capacity()));
+  drift_claims_.grow_to(np), gather_claims_.grow_to(np), bond_claims_.grow_to(nb);
+  contact_claims_.grow_to(n_blocks(contacts_.i.capacity()));
+  tool_claims_.grow_to(n_blocks(tool_contacts_.particle.capacity()));
   if (stability_rows_.stiffness_t.size() != particles_.size())
     stability_rows_.reset(particles_.size());
 }

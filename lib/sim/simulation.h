@@ -217,7 +217,8 @@ class Simulation {
   double max_drift_sq_ = 0.0;
 
   // Each parallel pass's blocks, shared out as they are done (blocks.h), and the number of the
-  // present passes, counted up before each parallel region (a step's, or compute_forces').
+  // present passes, counted up once per step and once per compute_forces (whose two regions
+  // use different claims).
   BlockClaims drift_claims_, bond_claims_, contact_claims_, tool_claims_, gather_claims_;
   std::uint64_t pass_ = 0;
 

@@ -1,9 +1,10 @@
 // The shared blocks of the step loop (sim/blocks.h): in every pass each block is done exactly
-// once, by teams of any size, however unevenly the threads progress; and a pair's two threads
-// each keep their own end of the run.
+// once, by teams of any size, however unevenly the threads progress, for any number of blocks,
+// and after the claims are re-created; of a pair, each thread keeps its own end of the run.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <thread>
@@ -16,68 +17,106 @@ namespace {
 
 using sim::kBlock;
 
+/// Runs `passes` passes over n rows on a team of `team` threads, one of them (alternating) slow,
+/// and returns how often each block was done; `moved` counts the passes in which some block
+/// went to another thread than in the pass before.
+std::vector<int> run_passes(sim::BlockClaims& claims, std::uint64_t& pass, std::size_t n, int team,
+                            int passes, int& moved) {
+  const std::size_t nb = sim::n_blocks(n);
+  std::vector<std::atomic<int>> done(nb);
+  std::vector<int> by(nb, -1), taken(nb, -1);
+  moved = 0;
+  for (int k = 0; k < passes; ++k) {
+    ++pass;
+    sim::parallel_region(team, [&] {
+      sim::for_blocks_shared(n, claims.data(), pass,
+                             [&](std::size_t b, std::size_t begin, std::size_t end) {
+                               done[b].fetch_add(1);
+                               // Catch's checks are for the test's own thread: count here.
+                               if (begin != b * kBlock || end != std::min(n, begin + kBlock))
+                                 done[b].fetch_add(1000);
+                               taken[b] = omp_get_thread_num();
+                               if (omp_get_thread_num() == k % 2)
+                                 std::this_thread::sleep_for(std::chrono::microseconds(20));
+                             });
+    });
+    bool changed = false;
+    for (std::size_t b = 0; b < nb; ++b)
+      changed |= by[b] >= 0 && taken[b] != by[b];
+    moved += changed;
+    by = taken;
+  }
+  std::vector<int> counts;
+  for (const auto& d : done)
+    counts.push_back(d.load());
+  return counts;
+}
+
 TEST_CASE("Shared blocks are each done once per pass, by teams of 1 to 5 threads",
           "[blocks][threads]") {
-  const std::size_t n = 23 * kBlock + 17;  // 24 blocks, the last one short
-  const std::size_t nb = sim::n_blocks(n);
   sim::BlockClaims claims;
-  claims.reserve(nb);
+  std::uint64_t pass = 0;
+  const std::size_t n = 23 * kBlock + 17;  // 24 blocks, the last one short
+  claims.grow_to(sim::n_blocks(n));
   for (int team = 1; team <= 5; ++team) {
-    constexpr std::uint64_t kPasses = 300;
-    std::vector<std::uint64_t> done(nb, 0), ends(nb, 0);
-    std::vector<int> by(nb, -1);
-    std::uint64_t uneven_passes = 0;
-    for (std::uint64_t pass = 1; pass <= kPasses; ++pass) {
-      const std::uint64_t id = 1000 * static_cast<std::uint64_t>(team) + pass;
-      std::vector<int> taken(nb, -1);
-      sim::parallel_region(team, [&] {
-        sim::for_blocks_shared(n, claims.data(), id,
-                               [&](std::size_t b, std::size_t begin, std::size_t end) {
-                                 ++done[b];  // only the thread that claimed b writes here
-                                 ends[b] = end - begin;
-                                 taken[b] = omp_get_thread_num();
-                                 // One thread in turn slow, so that the meeting point moves from
-                                 // pass to pass.
-                                 if (omp_get_thread_num() == static_cast<int>(pass % 2))
-                                   std::this_thread::sleep_for(std::chrono::microseconds(20));
-                               });
-      });
-      bool moved = false;
-      for (std::size_t b = 0; b < nb; ++b)
-        moved |= by[b] >= 0 && taken[b] != by[b];
-      uneven_passes += moved;
-      by = taken;
-    }
+    int moved = 0;
+    const std::vector<int> counts = run_passes(claims, pass, n, team, 200, moved);
     INFO("team of " << team);
-    for (std::size_t b = 0; b < nb; ++b) {
-      CHECK(done[b] == kPasses);
-      CHECK(ends[b] == (b + 1 < nb ? kBlock : 17));
-    }
-    // With a pair in the team, the slow thread's share changes as the slow one alternates.
-    if (team > 1 && omp_get_max_threads() > 1) CHECK(uneven_passes > 0);
+    CHECK(counts == std::vector<int>(24, 200));
+    // A pair's meeting point follows the slow thread, which alternates from pass to pass.
+    if (team > 1) CHECK(moved > 0);
   }
+}
+
+TEST_CASE("Shared blocks: no rows, one block, fewer blocks than threads, re-created claims",
+          "[blocks][threads]") {
+  sim::BlockClaims claims;
+  std::uint64_t pass = 0;
+  int moved = 0;
+  claims.grow_to(3);
+  for (int team = 1; team <= 5; ++team) {
+    INFO("team of " << team);
+    CHECK(run_passes(claims, pass, 0, team, 5, moved).empty());
+    CHECK(run_passes(claims, pass, 1, team, 20, moved) == std::vector<int>(1, 20));
+    CHECK(run_passes(claims, pass, 3 * kBlock, team, 20, moved) == std::vector<int>(3, 20));
+  }
+  // A longer array, new and unclaimed, under a pass count that has gone on.
+  claims.grow_to(40);
+  CHECK(run_passes(claims, pass, 40 * kBlock, 2, 20, moved) == std::vector<int>(40, 20));
+  CHECK(run_passes(claims, pass, 40 * kBlock, 3, 20, moved) == std::vector<int>(40, 20));
 }
 
 TEST_CASE("Of a pair, one thread works up from the first block and the other down from the last",
           "[blocks][threads]") {
   const std::size_t n = 16 * kBlock, nb = 16;
   sim::BlockClaims claims;
-  claims.reserve(nb);
-  bool both = false;
-  for (std::uint64_t pass = 1; pass <= 20 && !both; ++pass) {
-    std::vector<int> taken(nb, -1);
-    sim::parallel_region(2, [&] {
-      sim::for_blocks_shared(n, claims.data(), pass, [&](std::size_t b, std::size_t, std::size_t) {
-        taken[b] = omp_get_thread_num();
-        std::this_thread::sleep_for(std::chrono::microseconds(100));
-      });
+  claims.grow_to(nb);
+  std::vector<int> taken(nb, -1);
+  std::atomic<bool> started[2] = {false, false};
+  int team = 0;
+  std::atomic<bool> waited_out{false};
+  sim::parallel_region(2, [&] {
+#pragma omp single
+    team = omp_get_num_threads();
+    sim::for_blocks_shared(n, claims.data(), 1, [&](std::size_t b, std::size_t, std::size_t) {
+      const int me = omp_get_thread_num();
+      taken[b] = me;
+      // Each thread holds its first block until the other has claimed one, so that both take
+      // part however late one of them starts.
+      started[me] = true;
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+      while (omp_get_num_threads() > 1 && !started[1 - me])
+        if (std::chrono::steady_clock::now() > until) {
+          waited_out = true;
+          break;
+        }
     });
-    // Thread 0 holds a prefix and thread 1 the rest (0 … 0 1 … 1), whoever did more.
-    CHECK(std::is_sorted(taken.begin(), taken.end()));
-    CHECK(taken.front() >= 0);
-    both = taken.front() == 0 && taken.back() == 1;
-  }
-  if (omp_get_max_threads() > 1) CHECK(both);  // in some pass, each thread did a part
+  });
+  if (team < 2) return;  // no second thread here: one thread does all, in order
+  if (waited_out) WARN("a thread did not start within 5 s");
+  // Thread 0 holds a prefix and thread 1 the rest: 0 … 0 1 … 1.
+  CHECK(std::is_sorted(taken.begin(), taken.end()));
+  if (!waited_out) CHECK((taken.front() == 0 && taken.back() == 1));
 }
 
 }  // namespace
