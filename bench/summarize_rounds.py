@@ -14,10 +14,15 @@ import sys
 
 def read_round(out, r):
     with open(f"{out}/stalk_bench_{r}.json") as f:
-        ours = {int(b["name"].split("/")[1]): b for b in json.load(f)["benchmarks"]}
+        runs = json.load(f)["benchmarks"]
     if os.path.exists(f"{out}/stalk_interleaved_{r}.json"):
         with open(f"{out}/stalk_interleaved_{r}.json") as f:
-            ours["interleaved"] = json.load(f)["benchmarks"][0]
+            runs += json.load(f)["benchmarks"]
+    ours = {int(b["name"].split("/")[1]): b for b in runs
+            if b["name"].startswith("BM_BendDefault/")}
+    interleaved = [b for b in runs if b["name"].startswith("BM_BendInterleaved")]
+    if interleaved:  # its own file, or beside BM_BendDefault in rounds of an earlier script
+        ours["interleaved"] = interleaved[0]
     yade = {}
     with open(f"{out}/yade_{r}.txt") as f:
         for line in f:

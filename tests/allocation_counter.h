@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 
@@ -53,6 +54,7 @@ void operator delete[](void* p, std::size_t) noexcept {
 void* operator new(std::size_t n, std::align_val_t a) {
   stalk::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
   const auto align = static_cast<std::size_t>(a);
+  if (n > SIZE_MAX - align) throw std::bad_alloc();
   const std::size_t size = (n + align - 1) / align * align;  // aligned_alloc wants a multiple
   if (void* p = std::aligned_alloc(align, size == 0 ? align : size)) return p;
   throw std::bad_alloc();

@@ -21,7 +21,7 @@ using sim::kBlock;
 /// and returns how often each block was done; `moved` counts the passes in which some block
 /// went to another thread than in the pass before.
 std::vector<int> run_passes(sim::BlockClaims& claims, std::uint64_t& pass, std::size_t n, int team,
-                            int passes, int& moved) {
+                            int passes, int& moved, int* granted = nullptr) {
   const std::size_t nb = sim::n_blocks(n);
   std::vector<std::atomic<int>> done(nb);
   std::vector<int> by(nb, -1), taken(nb, -1);
@@ -29,6 +29,7 @@ std::vector<int> run_passes(sim::BlockClaims& claims, std::uint64_t& pass, std::
   for (int k = 0; k < passes; ++k) {
     ++pass;
     sim::parallel_region(team, [&] {
+      if (granted && omp_get_thread_num() == 0) *granted = omp_get_num_threads();
       sim::for_blocks_shared(n, claims.data(), pass,
                              [&](std::size_t b, std::size_t begin, std::size_t end) {
                                done[b].fetch_add(1);
@@ -59,12 +60,12 @@ TEST_CASE("Shared blocks are each done once per pass, by teams of 1 to 5 threads
   const std::size_t n = 23 * kBlock + 17;  // 24 blocks, the last one short
   claims.grow_to(sim::n_blocks(n));
   for (int team = 1; team <= 5; ++team) {
-    int moved = 0;
-    const std::vector<int> counts = run_passes(claims, pass, n, team, 200, moved);
-    INFO("team of " << team);
+    int moved = 0, granted = 0;
+    const std::vector<int> counts = run_passes(claims, pass, n, team, 200, moved, &granted);
+    INFO("team of " << team << " (" << granted << " granted)");
     CHECK(counts == std::vector<int>(24, 200));
     // A pair's meeting point follows the slow thread, which alternates from pass to pass.
-    if (team > 1) CHECK(moved > 0);
+    if (granted > 1) CHECK(moved > 0);
   }
 }
 
@@ -86,6 +87,29 @@ TEST_CASE("Shared blocks: no rows, one block, fewer blocks than threads, re-crea
   CHECK(run_passes(claims, pass, 40 * kBlock, 3, 20, moved) == std::vector<int>(40, 20));
 }
 
+TEST_CASE("A lone thread of an odd team does its own share of the blocks, in order",
+          "[blocks][threads]") {
+  // 24 blocks: a team of 3 gives the pair [0, 16) and thread 2 [16, 24); a team of 5 gives the
+  // pairs [0, 9) and [9, 19) and thread 4 [19, 24).
+  const std::size_t n = 24 * kBlock, nb = 24;
+  sim::BlockClaims claims;
+  claims.grow_to(nb);
+  for (const auto& [team, first] : {std::pair{3, std::size_t{16}}, std::pair{5, std::size_t{19}}}) {
+    std::vector<int> taken(nb, -1);
+    int granted = 0;
+    sim::parallel_region(team, [&] {
+      if (omp_get_thread_num() == 0) granted = omp_get_num_threads();
+      sim::for_blocks_shared(
+          n, claims.data(), static_cast<std::uint64_t>(team),
+          [&](std::size_t b, std::size_t, std::size_t) { taken[b] = omp_get_thread_num(); });
+    });
+    if (granted != team) continue;  // the runtime gave another team: nothing to pin
+    INFO("team of " << team);
+    for (std::size_t b = 0; b < nb; ++b)
+      CHECK((taken[b] == team - 1) == (b >= first));
+  }
+}
+
 TEST_CASE("Of a pair, one thread works up from the first block and the other down from the last",
           "[blocks][threads]") {
   const std::size_t n = 16 * kBlock, nb = 16;
@@ -105,7 +129,7 @@ TEST_CASE("Of a pair, one thread works up from the first block and the other dow
       // part however late one of them starts.
       started[me] = true;
       const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-      while (omp_get_num_threads() > 1 && !started[1 - me])
+      while (omp_get_num_threads() > 1 && !started[1 - me] && !waited_out)
         if (std::chrono::steady_clock::now() > until) {
           waited_out = true;
           break;
