@@ -80,6 +80,12 @@ sim::Simulation make(const nlohmann::json& j, int threads) {
   return sim;
 }
 
+double indenter_force(const sim::Simulation& sim) {
+  for (const auto& t : sim.tools())
+    if (t.name() == "indenter") return t.sensor().force.norm();
+  return 0.0;
+}
+
 void BM_BendDefault(benchmark::State& state) {
   const BenchScene& sc = scene();
   if (!sc.ok) {
@@ -97,8 +103,7 @@ void BM_BendDefault(benchmark::State& state) {
     sim.run(steps);
     state.PauseTiming();
     n = sim.particles().size(), b = sim.bonds().size(), broken = sim.n_broken_bonds();
-    for (const auto& t : sim.tools())
-      if (t.name() == "indenter") force = t.sensor().force.norm();
+    force = indenter_force(sim);
     state.ResumeTiming();
   }
   state.counters["particle_steps/s"] = benchmark::Counter(
@@ -151,8 +156,7 @@ void BM_BendInterleaved(benchmark::State& state) {
       per_step[t].push_back(took / static_cast<double>(m));
     }
     n = sim.particles().size();
-    for (const auto& t : sim.tools())
-      if (t.name() == "indenter") force = t.sensor().force.norm();
+    force = indenter_force(sim);
   }
   const auto rate = [&](int t) {
     return static_cast<double>(n) * static_cast<double>(stepped[t]) / total_time[t];

@@ -2,6 +2,7 @@
 // specimen pulled apart by grips until bonds break, and (with tools) pressed by a moving tool;
 // and so does a run whose thread count changes between steps.
 #include <algorithm>
+#include <string>
 
 #include "sim_support.h"
 #include "tool/shape.h"
@@ -39,11 +40,34 @@ std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>> ends(const sim
   return {a, b};
 }
 
-void pull(sim::Simulation& s) {
+/// Grips on both ends, one of them pulled at 2 m/s; pull runs it 1500 steps.
+void grip_ends(sim::Simulation& s) {
   const auto [a, b] = ends(s, 3e-3);
   s.add_grip("fixed end", a, Vec3::Zero());
   s.add_grip("pulled end", b, {0, 0, 2.0});
+}
+
+void pull(sim::Simulation& s) {
+  grip_ends(s);
   s.run(1500);
+}
+
+/// The checks of two pulls to failure that must agree bit for bit, and the verification row
+/// `quantity` recording whether they do.
+void check_same_pull(const sim::Simulation& one, const sim::Simulation& other,
+                     const std::string& quantity) {
+  REQUIRE(one.n_broken_bonds() > 0);  // the run reached failure, the hardest part to keep
+  CHECK(one.n_broken_bonds() == other.n_broken_bonds());
+  CHECK(same_bits(one.particles().position, other.particles().position));
+  CHECK(same_bits(one.motion().velocity, other.motion().velocity));
+  CHECK(same_bits(one.motion().angular_velocity, other.motion().angular_velocity));
+  CHECK(same_bits(one.bond_state().shear_force, other.bond_state().shear_force));
+  CHECK(same_bits(one.bond_state().break_time, other.bond_state().break_time));
+  CHECK(one.energy().balance() == other.energy().balance());
+  const bool identical = same_bits(one.particles().position, other.particles().position) &&
+                         same_bits(one.motion().velocity, other.motion().velocity);
+  record_verification("9 threads", quantity, "bitwise equality of all columns", 0.0,
+                      identical ? 0.0 : 1.0);
 }
 
 TEST_CASE("One and two threads pull the default specimen apart identically",
@@ -51,18 +75,7 @@ TEST_CASE("One and two threads pull the default specimen apart identically",
   auto one = default_specimen(1);
   auto two = default_specimen(2);
   pull(one), pull(two);
-  REQUIRE(one.n_broken_bonds() > 0);  // the run reached failure, the hardest part to keep
-  CHECK(one.n_broken_bonds() == two.n_broken_bonds());
-  CHECK(same_bits(one.particles().position, two.particles().position));
-  CHECK(same_bits(one.motion().velocity, two.motion().velocity));
-  CHECK(same_bits(one.motion().angular_velocity, two.motion().angular_velocity));
-  CHECK(same_bits(one.bond_state().shear_force, two.bond_state().shear_force));
-  CHECK(same_bits(one.bond_state().break_time, two.bond_state().break_time));
-  CHECK(one.energy().balance() == two.energy().balance());
-  const bool identical = same_bits(one.particles().position, two.particles().position) &&
-                         same_bits(one.motion().velocity, two.motion().velocity);
-  record_verification("9 threads", "tension to failure, 1 vs 2 threads",
-                      "bitwise equality of all columns", 0.0, identical ? 0.0 : 1.0);
+  check_same_pull(one, two, "tension to failure, 1 vs 2 threads");
 }
 
 TEST_CASE("A run whose thread count changes between steps, odd teams included, matches one thread",
@@ -72,26 +85,13 @@ TEST_CASE("A run whose thread count changes between steps, odd teams included, m
   auto one = default_specimen(1);
   auto mixed = default_specimen(3);
   pull(one);
-  const auto [a, b] = ends(mixed, 3e-3);
-  mixed.add_grip("fixed end", a, Vec3::Zero());
-  mixed.add_grip("pulled end", b, {0, 0, 2.0});
+  grip_ends(mixed);
   const int teams[] = {3, 2, 1, 4};
   for (int k = 0; k < 15; ++k) {
     mixed.set_threads(teams[k % 4]);
     mixed.run(100);
   }
-  REQUIRE(one.n_broken_bonds() > 0);
-  CHECK(one.n_broken_bonds() == mixed.n_broken_bonds());
-  CHECK(same_bits(one.particles().position, mixed.particles().position));
-  CHECK(same_bits(one.motion().velocity, mixed.motion().velocity));
-  CHECK(same_bits(one.motion().angular_velocity, mixed.motion().angular_velocity));
-  CHECK(same_bits(one.bond_state().shear_force, mixed.bond_state().shear_force));
-  CHECK(same_bits(one.bond_state().break_time, mixed.bond_state().break_time));
-  CHECK(one.energy().balance() == mixed.energy().balance());
-  const bool identical = same_bits(one.particles().position, mixed.particles().position) &&
-                         same_bits(one.motion().velocity, mixed.motion().velocity);
-  record_verification("9 threads", "tension to failure, 1 vs 3, 2, 1, 4 threads in turn",
-                      "bitwise equality of all columns", 0.0, identical ? 0.0 : 1.0);
+  check_same_pull(one, mixed, "tension to failure, 1 vs 3, 2, 1, 4 threads in turn");
 }
 
 /// Returns the most contacts the blade had at once (at 2 m/s it knocks particles clear, so at
