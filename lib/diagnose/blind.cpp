@@ -86,6 +86,7 @@ BlindTest read_blind_test(const config::Document& doc, const material::Library& 
   b.truth.toe = t.number("toe");
   b.truth.toe_force = t.number("toe_force");
   b.truth.bow_sd = t.number("bow_sd");
+  b.truth.refit = static_cast<int>(t.integer("refit"));
   const std::vector<config::Reader> wet = t.list("moisture");
   if (!wet.empty()) {
     b.truth.moisture.assign(b.model.cases.size(), -1.0);

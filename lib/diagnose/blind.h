@@ -53,6 +53,9 @@ struct TruthSettings {
   double bow_sd = 0.0;
   /// Per diagnosis load case, the mean and SD of the specimens' moisture content (empty: none).
   std::vector<double> moisture, moisture_sd;
+  /// Steps of the absorbed parameters' refit that measures a level (theory §24.2; 0: the
+  /// linear level alone).
+  int refit = 0;
 };
 
 struct Targets {
@@ -94,15 +97,20 @@ struct TruthLabel {
   std::uint64_t seed = 0;
 };
 
-/// How a truth effect's strength is set: the strength per replicate SD, linear, = min over the
-/// rows of SD_i / |∂y_i/∂s| (the row that decides named); per level k, the level L reached by
-/// one run at s_lin = k · per_sd, and the strength s = s_lin k / L (at most 0.9 of its range).
+/// How a truth effect's strength is set (theory §24.2): the strength per replicate SD, linear,
+/// from the linear level at the effect's reference strength (`row` the row with the largest
+/// share of it); per level k, the linear level L reached by one run at s_lin = k · per_sd, and
+/// the strength s = s_lin k / L (at most 0.9 of its range). With truth.refit, the levels after
+/// the refit at the strengths tried from there (`tried`, `refitted`: per level, in order) set
+/// the strength and the level instead.
 struct EffectScale {
   std::string effect;
   double per_sd = 0.0;
   std::string row;                                ///< "tension peak_force"
   std::vector<double> linear, reached, strength;  ///< per level
   std::vector<bool> clamped;
+  std::vector<double> level;  ///< per level: the labels' level
+  std::vector<std::vector<double>> tried, refitted;
 };
 
 /// The datasets, sealed: their ids and the hash of labels.json.

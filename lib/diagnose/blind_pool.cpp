@@ -123,9 +123,10 @@ struct ScoreReader {
   }
 
   /// "truth": every key truth_json writes, each a number, or a list of text (set) or of
-  /// numbers (the moistures).
+  /// numbers (the moistures). A score written before `refit` was a setting is one of refit 0.
   json truth(const json& j) const {
-    const json& t = object(j, "", "truth");
+    json t = object(j, "", "truth");
+    if (t.is_object() && !t.contains("refit")) t["refit"] = 0;
     const json keys = truth_json(TruthSettings{});
     for (const auto& [key, value] : keys.items()) {
       if (!value.is_array()) {

@@ -199,7 +199,8 @@ nlohmann::json truth_json(const TruthSettings& t) {
           {"toe_force", t.toe_force},
           {"bow_sd", t.bow_sd},
           {"moisture", t.moisture},
-          {"moisture_sd", t.moisture_sd}};
+          {"moisture_sd", t.moisture_sd},
+          {"refit", t.refit}};
 }
 
 nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindScore& s) {
@@ -237,7 +238,10 @@ nlohmann::json blind_json(const BlindTest& b, const BlindResult& r, const BlindS
                       {"linear", sc.linear},
                       {"reached", sc.reached},
                       {"strength", sc.strength},
-                      {"clamped", sc.clamped}});
+                      {"clamped", sc.clamped},
+                      {"level", sc.level},
+                      {"tried", sc.tried},
+                      {"refitted", sc.refitted}});
   return {{"name", b.name},
           {"diagnosis", b.model.name},
           {"diagnosis_sha256", b.diagnosis_sha256},
@@ -378,20 +382,37 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
       r.calibration_chi2_base, r.calibration_chi2, r.calibration_n,
       r.calibrated.empty() ? "" : fmt::format("{}", fmt::join(r.calibrated.front(), "`, `")));
   md += score_markdown(b.targets, s);
-  md +=
+  md += fmt::format(
       "\n## Strengths\n\nA level counts what recalibration cannot absorb: the nominal truth "
       "model's change of the compared rows, each in its replicate SD (the null specimens'), "
       "less its least-squares fit by the absorbed base parameters' sensitivities; L is the "
       "norm of the rest. Each truth effect's strength per SD, linear, is its reference strength "
       "over L there; then per level k one run at s_lin = k · per SD, the level L it reaches, "
-      "and s = s_lin k / L. The row named is the one with the largest share of the rest.\n\n"
+      "and s = s_lin k / L. The row named is the one with the largest share of the rest.{}\n\n"
       "| effect | strength per SD | largest row "
-      "| per level: s_lin → L → s |\n|---|---|---|---|\n";
+      "| per level: s_lin → L → s{} |\n|---|---|---|---|\n",
+      b.truth.refit > 0
+          ? fmt::format(
+                " Then each s is tried with the truth model's absorbed base parameters refitted "
+                "to its shift ({} Broyden steps, a run each): the level L′ they leave sets "
+                "s ← s k / L′ until L′ is within 10 % of k (three tries at most); a strength "
+                "whose L′ stays outside is marked clamped at its L′.",
+                b.truth.refit)
+          : "",
+      b.truth.refit > 0 ? "; refit: s → L′, …" : "");
   for (const EffectScale& sc : r.sealed.scales) {
     std::vector<std::string> per;
-    for (std::size_t v = 0; v < sc.strength.size(); ++v)
-      per.push_back(fmt::format("{:.4g} → {:.2f} → {:.4g}{}", sc.linear[v], sc.reached[v],
-                                sc.strength[v], sc.clamped[v] ? " (clamped)" : ""));
+    for (std::size_t v = 0; v < sc.strength.size(); ++v) {
+      std::string refit;
+      if (v < sc.tried.size())
+        for (std::size_t i = 0; i < sc.tried[v].size(); ++i)
+          refit += fmt::format("{}{:.4g} → {:.2f}", i == 0 ? "; refit: " : ", ", sc.tried[v][i],
+                               sc.refitted[v][i]);
+      const double linear_s =
+          v < sc.tried.size() && !sc.tried[v].empty() ? sc.tried[v][0] : sc.strength[v];
+      per.push_back(fmt::format("{:.4g} → {:.2f} → {:.4g}{}{}", sc.linear[v], sc.reached[v],
+                                linear_s, refit, sc.clamped[v] ? " (clamped)" : ""));
+    }
     md += fmt::format("| {} | {:.4g} | {} | {} |\n", sc.effect, sc.per_sd, sc.row,
                       fmt::join(per, "; "));
   }
