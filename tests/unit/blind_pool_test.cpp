@@ -220,6 +220,21 @@ TEST_CASE("a pool refuses what it cannot score as one", "[blind]") {
   noisier.noise = 0.006;
   write_folder(dir / "noisier", "diag", 6, a, {}, 0, noisier);
   CHECK(pool({dir / "a", dir / "noisier"}).find("'truth.noise': expected") != std::string::npos);
+  // Levels measured after a refit make another truth; a score written before that setting
+  // existed is one of the linear levels, refit 0.
+  TruthSettings refitted;
+  refitted.refit = 8;
+  write_folder(dir / "refitted", "diag", 9, a, {}, 0, refitted);
+  CHECK(pool({dir / "a", dir / "refitted"}).find("'truth.refit': expected") != std::string::npos);
+  write_folder(dir / "before_refit", "diag", 10, a);
+  {
+    nlohmann::json j = read_json(dir / "before_refit" / "score.json");
+    REQUIRE(j["truth"].erase("refit") == 1);
+    std::ofstream(dir / "before_refit" / "score.json") << j.dump(2);
+  }
+  CHECK(read_blind_pool({dir / "a", dir / "before_refit"}).sources.size() == 2);
+  CHECK(pool({dir / "refitted", dir / "before_refit"}).find("'truth.refit': expected") !=
+        std::string::npos);
   CHECK(read_blind_pool({dir / "finer"}).truth["set"][0] == "specimen.particle.radius=1.05 mm");
   // Two seeds of one truth other than the default pool, its lengths alike to 1e-9 (a toe of
   // 0.05 mm and one of 50 µm).
