@@ -529,6 +529,10 @@ void refit_strengths(const ScaleRuns& sr, const RowScale& rs, const std::filesys
         const EffectInfo* e = sr.truths[i];
         sc.tried[l].push_back(s[i]), sc.refitted[l].push_back(level[i]);
         sc.strength[l] = s[i], sc.level[l] = level[i];
+        if (sr.control.on_stage)
+          sr.control.on_stage(
+              fmt::format("  {} at {:.4g}: {:.2f} SD after the refit", e->name, s[i], level[i]),
+              -1);
         if (std::abs(level[i] / k - 1.0) <= kRefitTolerance) {
           sc.level[l] = k, sc.clamped[l] = false, open[i] = false;
           continue;
