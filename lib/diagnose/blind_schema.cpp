@@ -87,9 +87,9 @@ struct BlindSchemas {
             "|e₀ + sd ξ|, at most e₀ + 3 sd, with e₀ the truth model's `specimen.outline.bow` "
             "(which it must then give); 0: every specimen has the model's bow.");
     truth.integer("refit").at_least(0).at_most(10).fallback("0").doc(
-        "Steps of the refit that measures a truth's level (theory §24.2): the absorbed base "
-        "parameters of the truth model fitted to its shift by Broyden steps, one run each, "
-        "and the strength set on what is left; 0: the level of the linear fit alone.");
+        "Steps of the refit that measures a truth's level (theory §24.2): the truth model's "
+        "absorbed base parameters fitted to its shift by trust-region steps, a run each, and "
+        "the strength set on what is left; 0: the level of the linear fit alone.");
 
     targets.number("min_level", none)
         .above(0)
