@@ -28,6 +28,7 @@ Eigen::VectorXd Refit::proposal() const {
 }
 
 bool Refit::take(const Eigen::VectorXd& x, const Eigen::VectorXd& g) {
+  if (!g.allFinite() || g.size() != d_.size()) return false;  // no fit: nothing to learn
   const Eigen::VectorXd dx = x - x_;
   const double dx2 = dx.squaredNorm();
   if (dx2 == 0) return false;

@@ -10,9 +10,10 @@
 //       above 10⁻⁹ of the largest), x = clip(x_b + δ, ±bound);
 //   after the run, J ← J + (g(x) − g(x_b) − J Δx) Δxᵀ / (Δxᵀ Δx), Δx = x − x_b;
 //   x becomes x_b where its ‖d − g‖ is less; with ρ the drop of ‖d − g‖² over the one J
-//   predicted, Δ doubles (at most 4) where ρ > 0.75 and the step reached Δ, falls to
-//   ‖δ‖/2 where ρ < 0.25, and to ‖δ‖/4 where the point fits no better; the model is poor
-//   where ρ < 0.25 or the point fits no better.
+//   predicted (0 where J predicted none) and s = ‖Δx‖ / bound the step taken (after the
+//   clip), Δ doubles (at most 4) where ρ > 0.75 and s > 0.9 Δ, falls to s/2 where
+//   ρ < 0.25, and to s/4 where the point fits no better; the model is poor where ρ < 0.25
+//   or the point fits no better. A g with a value missing is not taken.
 // x_b = 0, g = 0 and Δ = 2 at the start. The level is the least ‖d − g‖ of the points run.
 #pragma once
 

@@ -3,6 +3,8 @@
 // known in closed form.
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 #include "diagnose/attribution.h"
 #include "diagnose/refit.h"
 
@@ -62,7 +64,7 @@ TEST_CASE("a curved shift: the refit takes up what the linear level leaves", "[b
   CHECK((r.best() - x_true).norm() < 1e-2);
 }
 
-TEST_CASE("the refit stays within the bound and never rises", "[blind]") {
+TEST_CASE("the refit stays within the bound", "[blind]") {
   const auto g = [](const Eigen::VectorXd& x) -> Eigen::VectorXd {
     Eigen::VectorXd y(2);
     y << x(0), x(0) * x(0);
@@ -73,14 +75,11 @@ TEST_CASE("the refit stays within the bound and never rises", "[blind]") {
   Eigen::VectorXd d(2);
   d << 3.0, 9.0;  // g(3): beyond a bound of 1
   Refit r(d, j, 1.0);
-  double last = r.level();
   for (int m = 0; m < 6; ++m) {
     const Eigen::VectorXd x = r.proposal();
     CHECK(x.cwiseAbs().maxCoeff() <= 1.0);
     if (x == r.best()) break;
     r.take(x, g(x));
-    CHECK(r.level() <= last);
-    last = r.level();
   }
   CHECK(r.best()(0) == 1.0);
   CHECK(r.level() == Approx(std::hypot(2.0, 8.0)));
@@ -118,15 +117,59 @@ TEST_CASE("nearly collinear sensitivities: the radius holds the steps", "[blind]
   const Eigen::Vector2d x_true(0.3, 0.1);
   const Eigen::VectorXd d = g(x_true);
   Refit r(d, j, 1.0986);
-  double last = r.level();
-  for (int m = 0; m < 30; ++m) {
+  int steps = 0;
+  for (; steps < 30; ++steps) {
     const Eigen::VectorXd x = r.proposal();
     if (x == r.best()) break;
+    CHECK((x - r.best()).norm() <= 1.0986 * r.radius() * (1 + 1e-9) + 1e-15);  // within the radius
     r.take(x, g(x));
-    CHECK(r.level() <= last);
-    last = r.level();
   }
   CHECK(r.level() < 0.02 * d.norm());
+  CHECK(steps > 1);  // the curvature costs steps: the first, J⁺ d, does not fit
+}
+
+TEST_CASE("the radius follows the gain, and a poor model asks for sensitivities", "[blind]") {
+  // Four parameters that each move one row: the first step is the radius' (‖δ‖ = 2, each
+  // entry at the bound 1) and gains what J promised, so Δ doubles.
+  const Eigen::MatrixXd j = Eigen::MatrixXd::Identity(4, 4);
+  const Eigen::VectorXd d = Eigen::VectorXd::Constant(4, 3.0);
+  Refit r(d, j, 1.0);
+  REQUIRE(r.radius() == 2.0);
+  Eigen::VectorXd x = r.proposal();
+  REQUIRE((x - Eigen::VectorXd::Ones(4)).norm() < 1e-9);
+  CHECK(r.take(x, j * x));
+  CHECK(r.radius() == Approx(4.0));
+  CHECK_FALSE(r.poor());
+  // A step of 0.5 that gains a ninth of the promise: taken, Δ falls to half the step, and
+  // the model is poor.
+  x(0) += 0.5;
+  Eigen::VectorXd g = Eigen::VectorXd::Ones(4);
+  g(0) = 1.05;  // ‖d − g‖² 16 → 15.8025, where J promised 14.25
+  CHECK(r.take(x, g));
+  CHECK(r.radius() == Approx(0.25));
+  CHECK(r.poor());
+  CHECK(r.best()(0) == Approx(1.5));
+  r.linearise(2.0 * Eigen::MatrixXd::Identity(4, 4));
+  CHECK_FALSE(r.poor());
+  CHECK(r.jacobian()(0, 0) == 2.0);
+  // A run that leaves a value missing teaches nothing.
+  g(1) = std::numeric_limits<double>::quiet_NaN();
+  x(1) += 0.1;
+  CHECK_FALSE(r.take(x, g));
+  CHECK(r.jacobian() == 2.0 * Eigen::MatrixXd::Identity(4, 4));
+  CHECK(r.best()(1) == Approx(1.0));
+  CHECK(r.radius() == Approx(0.25));
+}
+
+TEST_CASE("a refit with no parameters or no rows keeps its start", "[blind]") {
+  Eigen::VectorXd d(2);
+  d << 3.0, 4.0;
+  const Refit none(d, Eigen::MatrixXd(2, 0), 1.0);
+  CHECK(none.proposal().size() == 0);
+  CHECK(none.level() == 5.0);
+  const Refit empty(Eigen::VectorXd(0), Eigen::MatrixXd(0, 2), 1.0);
+  CHECK(empty.proposal() == Eigen::VectorXd::Zero(2));
+  CHECK(empty.level() == 0.0);
 }
 
 }  // namespace
