@@ -126,7 +126,7 @@ struct ScoreReader {
   /// numbers (the moistures). A score written before `refit` was a setting is one of refit 0.
   json truth(const json& j) const {
     json t = object(j, "", "truth");
-    if (t.is_object() && !t.contains("refit")) t["refit"] = 0;
+    if (!t.contains("refit")) t["refit"] = 0;
     const json keys = truth_json(TruthSettings{});
     for (const auto& [key, value] : keys.items()) {
       if (!value.is_array()) {

@@ -395,9 +395,8 @@ void write_blind_report(const BlindTest& b, const BlindResult& r, const BlindSco
           ? fmt::format(
                 " Then each s is tried with the truth model's absorbed base parameters refitted "
                 "to its shift (up to {} trust-region steps, a run each): the level L′ they leave "
-                "sets "
-                "s ← s k / L′ until L′ is within 10 % of k (three tries at most); a strength "
-                "whose L′ stays outside is marked clamped at its L′.",
+                "sets s ← s k / L′ until L′ is within 10 % of k (three tries at most); a "
+                "strength whose L′ stays outside is marked clamped at its L′.",
                 b.truth.refit)
           : "",
       b.truth.refit > 0 ? "; refit: s → L′, …" : "");
