@@ -20,6 +20,11 @@
 // noise), else the best significant effect ("explained" when what it leaves is within the
 // noise, P(χ²_{ν−1} > χ²_r − Δχ²) ≥ α, else "partly explained"), else "unexplained".
 // The base-parameter step that goes with an effect at ŝ is δ ln p = J⁺ (r − S_e ŝ).
+// With a curvature B_e (signatures run at several strengths, quadratic_signature), effect e's
+// shift is S_e s + B_e s² and ŝ minimises f(s) = |r⊥ − s s⊥ − s² b⊥|² over its range
+// (b⊥ = B_e − Q Qᵀ B_e): Δχ² = χ²_r − f(ŝ), match and identifiability of the secant
+// v = S_e + ŝ B_e (v⊥ against r⊥, |v⊥|/|v|), SE(ŝ) = 1/|s⊥ + 2 ŝ b⊥|, the step
+// J⁺ (r − S_e ŝ − B_e ŝ²); confusion stays of the tangents S_e. B_e = 0 is the linear case.
 #pragma once
 
 #include <string>
@@ -54,7 +59,10 @@ struct Attribution {
 
   /// δ ln p with effect e at strength s.
   Eigen::VectorXd step_with(int e, double s) const;
+  /// Effect e's shift of the rows at strength s, S_e s + B_e s² (same frame as `residual`).
+  Eigen::VectorXd shift(int e, double s) const;
   Eigen::MatrixXd j_pinv, jacobian, signatures;
+  Eigen::MatrixXd curvature;  ///< B, as `signatures` (empty: every effect linear)
   Eigen::VectorXd residual;
   Eigen::VectorXd singular_values;  ///< of J ln 3 (ρ of them ≥ 1)
 };
@@ -81,8 +89,22 @@ Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& a, int& rank,
 /// blind-test truth's level (theory §24.2); with 1/ln 3, per row, the resolution SD (§23.2).
 Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j, double floor = 0.0);
 
+/// The quadratic through the origin of an effect's shifts run at strengths s_k (k = 1..K, each
+/// > 0 and distinct), given as secant slopes g_k = Δ_k / s_k (rows × K): the S and B of
+/// Δ(s) = S s + B s² that minimise Σ_k |Δ_k − S s_k − B s_k²|², i.e. g_k regressed on s_k with
+/// weights s_k². One strength gives S = g_1 and B = 0; two pass through both.
+void quadratic_signature(const std::vector<double>& strengths, const Eigen::MatrixXd& slopes,
+                         Eigen::VectorXd& tangent, Eigen::VectorXd& curvature);
+
+/// The s in [lowest, highest] that minimises |u − s a − s² b|²: of 0 (clamped into the range),
+/// the ends and the real roots of its derivative between them, the lowest, the first in that
+/// order on a tie.
+double curve_minimum(const Eigen::VectorXd& u, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                     double lowest, double highest);
+
+/// `curvature` (rows × effects, empty: none) makes each effect's shift S_e s + B_e s².
 Attribution attribute(const Eigen::VectorXd& residual, const Eigen::MatrixXd& base,
                       const Eigen::MatrixXd& signatures, const std::vector<EffectRange>& ranges,
-                      double alpha);
+                      double alpha, const Eigen::MatrixXd& curvature = Eigen::MatrixXd());
 
 }  // namespace stalk::diagnose

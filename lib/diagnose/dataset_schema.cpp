@@ -123,6 +123,13 @@ struct DatasetSchemas {
             "How the resolution SDs enter every χ² over several rows: as one direction across "
             "the rows (rank_one: only the part of the gap along the particle size's change is "
             "discounted) or as independent SDs (diagonal: each row widened on its own).");
+    diagnosis.text_list("signature_strengths")
+        .fallback("[1]")
+        .doc(
+            "Multiples of each effect's reference strength its signature is run at, 1 first and "
+            "rising, up to 4 (those above the effect's range are left out): [1] gives the linear "
+            "signature; more give the quadratic through the origin that fits their shifts best, "
+            "and each effect's strength is fitted along it (theory §23.3).");
     diagnosis.integer("confirm_effects")
         .at_least(0)
         .at_most(3)

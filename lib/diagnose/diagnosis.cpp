@@ -225,6 +225,21 @@ Diagnosis read_diagnosis_model(const config::Document& doc, const material::Libr
   d.resolution_covariance = r.text("resolution_covariance") == "diagonal"
                                 ? ResolutionCovariance::diagonal
                                 : ResolutionCovariance::rank_one;
+  d.signature_strengths.clear();
+  for (const std::string& text : r.text_list("signature_strengths")) {
+    double v = 0;
+    std::string unit;
+    if (!study::split_quantity(text, v, unit) || !unit.empty() || !(v > 0) ||
+        (d.signature_strengths.empty() ? v != 1 : !(v > d.signature_strengths.back())))
+      r.fail("signature_strengths",
+             fmt::format("expected multiples of the reference strength, 1 first and rising "
+                         "([1], [1, 2, 4]), found '{}'",
+                         text));
+    d.signature_strengths.push_back(v);
+  }
+  if (d.signature_strengths.empty() || d.signature_strengths.size() > 4)
+    r.fail("signature_strengths",
+           fmt::format("expected 1 to 4 strengths, found {}", d.signature_strengths.size()));
   d.confirm_effects = static_cast<int>(r.integer("confirm_effects"));
   d.iterations = static_cast<int>(r.integer("iterations"));
   d.feature_options.toe_compensation = r.boolean("toe_compensation");

@@ -65,6 +65,10 @@ struct Diagnosis {
   /// `resolution_covariance`: the rows' resolution shifts as one direction (a rank-one
   /// covariance, whitened in every χ²) or as independent SDs (theory §23.2).
   ResolutionCovariance resolution_covariance = ResolutionCovariance::rank_one;
+  /// `signature_strengths`: the multiples of each effect's reference strength its signature is
+  /// run at, 1 first and rising (theory §23.3); one gives the linear signature, more a
+  /// quadratic through them.
+  std::vector<double> signature_strengths{1.0};
   int confirm_effects = 1;
   int iterations = 2;                ///< Gauss–Newton steps after the linear one
   std::filesystem::path signatures;  ///< "" for <out>/signatures

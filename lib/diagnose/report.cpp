@@ -174,7 +174,8 @@ nlohmann::json to_json(const Diagnosis& d, const DiagnosisResult& res) {
     base_step[res.absorb_labels[j]] =
         a.base_step.size() > static_cast<int>(j) ? a.base_step(static_cast<int>(j)) : 0.0;
   // The linear model itself, for scripts: each attribution row's label, its standardised
-  // residual r, and its rows of J (per ln p) and of the signatures (per unit strength).
+  // residual r, and its rows of J (per ln p) and of the signatures (per unit strength; with
+  // signature_strengths, the tangents S and the curvatures B, per unit strength squared).
   const auto row_of = [](const Eigen::MatrixXd& m, Eigen::Index i) {
     return std::vector<double>(m.row(i).begin(), m.row(i).end());
   };
@@ -187,6 +188,7 @@ nlohmann::json to_json(const Diagnosis& d, const DiagnosisResult& res) {
                       {"residual", num(a.residual(k))},
                       {"jacobian", row_of(a.jacobian, k)},
                       {"signatures", row_of(a.signatures, k)}});
+    if (a.curvature.size() > 0) linear.back()["curvature"] = row_of(a.curvature, k);
   }
   nlohmann::json confirmed = nlohmann::json::array();
   for (const ModelGap& g : res.confirmed)
@@ -350,12 +352,18 @@ std::vector<std::string> write_report(const Diagnosis& d, const DiagnosisResult&
       "Over the {} rows of the calibration load cases with a z: χ² = {:.2f} for the base "
       "model; recalibrating the {} base parameters ({}; rank {}, the singular values of J ln 3 "
       "of at least 1 among {:.3g}) could bring it to {:.2f} "
-      "(ν = {}, p = {:.3g}) in the linear model of the signatures, whose ranking below picks the "
-      "effects §3 recalibrates with. Its verdict: {}.\n\n",
+      "(ν = {}, p = {:.3g}) in the linear model of the signatures{}, whose ranking below picks "
+      "the effects §3 recalibrates with. Its verdict: {}.\n\n",
       a.n, a.chi2_base, res.absorb_labels.size(), fmt::join(res.absorb_labels, ", "), a.rank,
       fmt::join(a.singular_values.data(), a.singular_values.data() + a.singular_values.size(),
                 ", "),
-      a.chi2_recalibrated, a.n - a.rank, a.p_recalibrated, attribution_line(d, res));
+      a.chi2_recalibrated, a.n - a.rank, a.p_recalibrated,
+      a.curvature.size() > 0
+          ? fmt::format(" (each effect's a quadratic in its strength through its runs at {} × "
+                        "its reference, the strength fitted along it)",
+                        fmt::join(d.signature_strengths, ", "))
+          : "",
+      attribution_line(d, res));
   md +=
       "| rank | effect | strength ± SE | Δχ² | p (Bonferroni) | match | identifiability | "
       "significant |\n|---|---|---|---|---|---|---|---|\n";

@@ -14,6 +14,20 @@
 namespace stalk::diagnose {
 namespace {
 
+/// The multiples of the reference strength each effect's signature is run at.
+std::vector<double> effect_strengths(const Diagnosis& d) {
+  return d.signature_strengths.empty() ? std::vector<double>{1.0} : d.signature_strengths;
+}
+
+/// Effect e's secant signature S_e + ŝ B_e at strength ŝ (S_e without a curvature): the linear
+/// column a recalibration starts from, so that its first step meets the curve at ŝ.
+Eigen::VectorXd secant(const Eigen::MatrixXd& tangent, const Eigen::MatrixXd& curvature, int e,
+                       double strength) {
+  Eigen::VectorXd v = tangent.col(e);
+  if (curvature.cols() > e) v += strength * curvature.col(e);
+  return v;
+}
+
 /// A recalibration from the base model's linear model (§23.3), with effect e (−1: none); the
 /// effect's first strength is the attribution's estimate, or its reference where there is none.
 RecalibrationStart start_at_base(const Diagnosis& d, const DiagnosisResult& res, int e) {
@@ -30,7 +44,7 @@ RecalibrationStart start_at_base(const Diagnosis& d, const DiagnosisResult& res,
   st.label = "recalibrated + " + std::string(info.name);
   st.parameters = a.rank + 1;
   if (s.applies && std::isfinite(s.strength))
-    st.signature = a.signatures.col(e);
+    st.signature = secant(a.signatures, a.curvature, e, s.strength);
   else
     st.strength = info.reference;
   return st;
@@ -47,7 +61,9 @@ RecalibrationStart start_at_recalibrated(const Diagnosis& d, const DiagnosisResu
   st.from = &recal;
   st.residual = white * standardised_residual(recal.rows, which);
   st.jacobian = white * (recal.jacobian.size() > 0 ? recal.jacobian : res.base_jacobian);
-  if (st.signature.size() > 0) st.signature = white * res.base_signatures.col(e);
+  if (st.signature.size() > 0)
+    st.signature = white * secant(res.base_signatures, res.base_curvature, e,
+                                  res.attribution.scores[static_cast<std::size_t>(e)].strength);
   return st;
 }
 
@@ -179,6 +195,25 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
     resolution_point = static_cast<int>(points.size());
     points.push_back(per_case);
   }
+  // Each effect run at its further signature strengths (§23.3), after every point above so
+  // that a signature folder run at the reference alone is resumed: per effect and strength, the
+  // point (−1: none, its strength above the effect's range) or, for a curve transform, none.
+  const std::vector<double> strengths = effect_strengths(d);
+  std::vector<std::vector<int>> strength_point(static_cast<std::size_t>(n_effects),
+                                               std::vector<int>(strengths.size(), -1));
+  for (std::size_t k = 1; k < strengths.size(); ++k)
+    for (int e = 0; e < n_effects; ++e) {
+      const EffectInfo& info = *d.effects[static_cast<std::size_t>(e)];
+      const double s = strengths[k] * info.reference;
+      if (effect_point[static_cast<std::size_t>(e)] < 0 || s > info.highest) continue;
+      std::vector<std::vector<std::string>> per_case;
+      for (int c = 0; c < n_cases; ++c) {
+        std::string why;
+        per_case.push_back(ev.effect(c, e, s, {}, why).value_or(std::vector<std::string>{}));
+      }
+      strength_point[static_cast<std::size_t>(e)][k] = static_cast<int>(points.size());
+      points.push_back(per_case);
+    }
   const std::filesystem::path sig_folder = d.signatures.empty() ? out / "signatures" : d.signatures;
   const study::Study sig = point_study(d, points);
   const auto sig_records = ev.run(sig, sig_folder, control, "signatures");
@@ -290,9 +325,50 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
     }
     sigm.col(e) = col;
   }
+  // With further strengths, each effect's quadratic through them (S_e, B_e); the reference
+  // run's S_e where a further run gave no value.
+  Eigen::MatrixXd curv;
+  if (strengths.size() > 1) {
+    curv = Eigen::MatrixXd::Zero(n_rows, n_effects);
+    for (int e = 0; e < n_effects; ++e) {
+      const EffectInfo& info = *d.effects[static_cast<std::size_t>(e)];
+      if (!ranges[static_cast<std::size_t>(e)].applies) continue;
+      const bool transform = info.kind == EffectKind::curve_transform;
+      std::vector<double> at{info.reference};
+      std::vector<Eigen::VectorXd> slopes{sigm.col(e)};
+      for (std::size_t k = 1; k < strengths.size(); ++k) {
+        const double s = strengths[k] * info.reference;
+        const int point = strength_point[static_cast<std::size_t>(e)][k];
+        if (s > info.highest || (!transform && point < 0)) continue;
+        const Eigen::VectorXd col =
+            transform
+                ? standardised_difference(res.base.rows, which, q,
+                                          ev.values(sig, sig_records, sig_folder, 0, s, true),
+                                          ev.values(sig, sig_records, sig_folder, 0, 0.0, true), s)
+                : standardised_change(res.base.rows, which, q,
+                                      ev.values(sig, sig_records, sig_folder, point, 0.0), s);
+        if (!col.allFinite()) {
+          res.notes.push_back(fmt::format(
+              "{} at {:g} × its reference gave no value in some row: its signature is the "
+              "reference run's alone",
+              info.name, strengths[k]));
+          at.resize(1), slopes.resize(1);
+          break;
+        }
+        at.push_back(s), slopes.push_back(col);
+      }
+      Eigen::MatrixXd g(n_rows, static_cast<Eigen::Index>(slopes.size()));
+      for (std::size_t k = 0; k < slopes.size(); ++k)
+        g.col(static_cast<Eigen::Index>(k)) = slopes[k];
+      Eigen::VectorXd tangent, bend;
+      quadratic_signature(at, g, tangent, bend);
+      sigm.col(e) = tangent, curv.col(e) = bend;
+    }
+  }
   const Eigen::MatrixXd white = whitening(res.base.rows, which);
-  res.attribution = attribute(white * resid, white * jac, white * sigm, ranges, d.alpha);
-  res.base_jacobian = jac, res.base_signatures = sigm;
+  res.attribution = attribute(white * resid, white * jac, white * sigm, ranges, d.alpha,
+                              curv.size() > 0 ? Eigen::MatrixXd(white * curv) : curv);
+  res.base_jacobian = jac, res.base_signatures = sigm, res.base_curvature = curv;
 
   // Stage 3: recalibration alone, and with each top effect, run (recalibrate.h).
   res.active.assign(static_cast<std::size_t>(n_absorb), false);

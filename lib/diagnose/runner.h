@@ -1,8 +1,9 @@
 // The diagnosis, run (docs/theory.md §23): every model run goes through the study runner.
 //
 //   signatures/  the base model, each absorbed parameter at p (1 + h), each effect at its
-//                reference strength, the particles × k of `resolution`, in every load case
-//                (and replicate): computed once per
+//                reference strength, the particles × k of `resolution`, then each effect at
+//                its further `signature_strengths`, in every load case (and replicate):
+//                computed once per
 //                base model, reused by any diagnosis that names the same folder (resume).
 //   recalibrate/ the model recalibrated, and with each top effect added, by trust-region
 //                Gauss–Newton (recalibrate.h): the recalibrated model (model0) from the base
@@ -76,6 +77,8 @@ struct DiagnosisResult {
   /// §23.3's J (per ln p of every absorbed parameter) and S (per unit strength of each effect)
   /// over the attribution rows, in the table's SEs, not whitened.
   Eigen::MatrixXd base_jacobian, base_signatures;
+  /// B of the quadratic signatures (signature_strengths), as base_signatures (empty: linear).
+  Eigen::MatrixXd base_curvature;
   std::vector<ModelGap> confirmed;  ///< recalibrated, then with each top effect
   std::vector<bool> active;         ///< per absorbed parameter: any row feels it
   /// Per load case and quantity, the resolution shift d of the base model, s_d = |d|

@@ -39,5 +39,10 @@ effects: [bast_core_stiffness, bast_core_strength, weak_interface, node_at_load,
 # The change is one direction across the rows (resolution_covariance: rank_one, the default):
 # every χ² discounts the gap along it and keeps the evidence across it.
 resolution: 1.1
+# A bast/core stiffness contrast is mostly absorbed by the bond stiffness, and the little that
+# is left of one run at its reference (0.5) is bent and uneven at the 1.1-1.7 the 4 SD truths
+# need: each effect is also run at 2 and 4 × its reference, and its strength fitted along the
+# quadratic through them (theory §23.3; docs/validation.md, "Curved signatures").
+signature_strengths: [1, 2, 4]
 confirm_effects: 1
 iterations: 1

@@ -249,5 +249,79 @@ TEST_CASE("a diagnosis with a resolution run widens each row's SE by its unabsor
   std::filesystem::remove_all(out);
 }
 
+TEST_CASE("a diagnosis with curved signatures runs each effect at its further strengths",
+          "[diagnose][slow]") {
+  // Tension alone, bond damping (a run per strength) and the fixture compliance (a transform)
+  // at 1, 2 and 4 × their reference: the further runs follow the reference ones in the
+  // signature study, which a linear diagnosis of the same model resumes, and every effect's
+  // strength is the least f(s) = |r⊥ − s s⊥ − s² b⊥|² along its quadratic.
+  const auto out = fresh_folder("diagnose_curved");
+  make_case(out, out / "data", "tension", "3 mm");
+  const std::string model = std::string("load_cases:\n") + kTension + kFeaturesAbsorb +
+                            "effects: [bond_damping, fixture_compliance]\n"
+                            "confirm_effects: 0\niterations: 0\nsignatures: sig\n";
+  const nlohmann::json lin = diagnose_coarse(out, "linear", model);
+  for (const auto& row : lin["which"]["rows"])
+    CHECK_FALSE(row.contains("curvature"));
+  const nlohmann::json j =
+      diagnose_coarse(out, "curved", model + "signature_strengths: [1, 2, 4]\n");
+  // Points: base, Sn, R_B, bond damping at 0.2; then at 0.4 and 0.8.
+  const auto overrides = [&](int run) {
+    return read_json(out / "sig" / "runs" / fmt::format("{:04d}", run) / "run.json")["overrides"];
+  };
+  CHECK(overrides(3).back() == "bond_damping=0.2");
+  CHECK(overrides(4).back() == "bond_damping=0.4");
+  CHECK(overrides(5).back() == "bond_damping=0.8");
+  CHECK_FALSE(std::filesystem::exists(out / "sig" / "runs" / "0006"));
+  CHECK(file_text(out / "run" / "report.md").find("through its runs at 1, 2, 4 × its reference") !=
+        std::string::npos);
+
+  // The linear model written, and each effect's score recomputed from it.
+  const auto& rows = j["which"]["rows"];
+  const auto n = static_cast<Eigen::Index>(rows.size());
+  REQUIRE(n == 3);
+  Eigen::VectorXd r(n);
+  Eigen::MatrixXd jac(n, 2), sig(n, 2), curv(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto& row = rows[static_cast<std::size_t>(i)];
+    REQUIRE(row.contains("curvature"));
+    r(i) = row["residual"].get<double>();
+    for (int k = 0; k < 2; ++k) {
+      jac(i, k) = row["jacobian"][k].get<double>();
+      sig(i, k) = row["signatures"][k].get<double>();
+      curv(i, k) = row["curvature"][k].get<double>();
+    }
+    // The tangent is the fit's, not the reference run's finite difference.
+    CHECK(row["signatures"] != lin["which"]["rows"][static_cast<std::size_t>(i)]["signatures"]);
+  }
+  // A compliance in series bends every row (k → k/(1 + ck)), and so does rate dependence.
+  CHECK(curv.col(1).norm() > 0);
+  CHECK(curv.col(0).norm() > 0);
+  // The projection of §23.3 (σ ≥ 1/ln 3) and, per effect, f along its curve on a fine grid of
+  // its range: no point is below the score's.
+  int rank = 0;
+  Eigen::MatrixXd q;
+  (void)diagnose::pseudo_inverse(jac, rank, &q, 1.0 / diagnose::kParameterHalfRange);
+  const auto perp = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    return v - q * (q.transpose() * v);
+  };
+  const Eigen::VectorXd rp = perp(r);
+  const double ranges[2][2] = {{0.0, 5.0}, {0.0, 50.0}};
+  for (int e = 0; e < 2; ++e) {
+    const auto& score = j["which"]["effects"][static_cast<std::size_t>(e)];
+    INFO(score.dump());
+    const Eigen::VectorXd a = perp(sig.col(e)), b = perp(curv.col(e));
+    const auto f = [&](double s) { return (rp - s * a - s * s * b).squaredNorm(); };
+    const double s_hat = score["strength"].get<double>();
+    CHECK(score["delta_chi2"].get<double>() ==
+          Approx(std::max(0.0, rp.squaredNorm() - f(s_hat))).epsilon(1e-9).margin(1e-12));
+    for (int k = 0; k <= 5000; ++k) {
+      const double s = ranges[e][0] + (ranges[e][1] - ranges[e][0]) * k / 5000.0;
+      CHECK(f(s_hat) <= f(s) + 1e-9 * (1 + f(s)));
+    }
+  }
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace
 }  // namespace stalk::test
