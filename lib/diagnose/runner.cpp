@@ -20,7 +20,7 @@ std::vector<double> effect_strengths(const Diagnosis& d) {
 }
 
 /// Effect e's secant signature S_e + ŝ B_e at strength ŝ (S_e without a curvature): the linear
-/// column a recalibration starts from, so that its first step meets the curve at ŝ.
+/// column a recalibration starts from, whose linear model agrees with the curve at 0 and ŝ.
 Eigen::VectorXd secant(const Eigen::MatrixXd& tangent, const Eigen::MatrixXd& curvature, int e,
                        double strength) {
   Eigen::VectorXd v = tangent.col(e);
@@ -162,6 +162,9 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
     res.absorb_labels.push_back(d.absorb[static_cast<std::size_t>(j)].label);
   }
   std::vector<int> effect_point(static_cast<std::size_t>(n_effects), -1);
+  // Per effect and load case: whether its reference run there has the effect (not the base).
+  std::vector<std::vector<bool>> built(static_cast<std::size_t>(n_effects),
+                                       std::vector<bool>(static_cast<std::size_t>(n_cases)));
   res.effect_notes.assign(static_cast<std::size_t>(n_effects), "");
   for (int e = 0; e < n_effects; ++e) {
     const EffectInfo& info = *d.effects[static_cast<std::size_t>(e)];
@@ -174,6 +177,7 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
       const auto o = ev.effect(c, e, info.reference, {}, why);
       if (!o)
         missing.push_back(fmt::format("{}: {}", d.cases[static_cast<std::size_t>(c)].data, why));
+      built[static_cast<std::size_t>(e)][static_cast<std::size_t>(c)] = o.has_value();
       per_case.push_back(o.value_or(std::vector<std::string>{}));
     }
     if (missing.size() == static_cast<std::size_t>(n_cases)) {
@@ -197,7 +201,8 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   }
   // Each effect run at its further signature strengths (§23.3), after every point above so
   // that a signature folder run at the reference alone is resumed: per effect and strength, the
-  // point (−1: none, its strength above the effect's range) or, for a curve transform, none.
+  // point (−1: none: above the effect's range, or not built where the reference run was) or,
+  // for a curve transform, none.
   const std::vector<double> strengths = effect_strengths(d);
   std::vector<std::vector<int>> strength_point(static_cast<std::size_t>(n_effects),
                                                std::vector<int>(strengths.size(), -1));
@@ -207,9 +212,20 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
       const double s = strengths[k] * info.reference;
       if (effect_point[static_cast<std::size_t>(e)] < 0 || s > info.highest) continue;
       std::vector<std::vector<std::string>> per_case;
-      for (int c = 0; c < n_cases; ++c) {
+      std::string unbuilt;
+      for (int c = 0; c < n_cases && unbuilt.empty(); ++c) {
         std::string why;
-        per_case.push_back(ev.effect(c, e, s, {}, why).value_or(std::vector<std::string>{}));
+        const auto o = ev.effect(c, e, s, {}, why);
+        if (!o && built[static_cast<std::size_t>(e)][static_cast<std::size_t>(c)])
+          unbuilt = fmt::format("{}: {}", d.cases[static_cast<std::size_t>(c)].data, why);
+        per_case.push_back(o.value_or(std::vector<std::string>{}));
+      }
+      if (!unbuilt.empty()) {
+        res.notes.push_back(
+            fmt::format("{} at {:g} × its reference cannot be built in {}; its signature is fitted "
+                        "without that strength",
+                        info.name, strengths[k], unbuilt));
+        continue;
       }
       strength_point[static_cast<std::size_t>(e)][k] = static_cast<int>(points.size());
       points.push_back(per_case);
@@ -339,7 +355,14 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
       for (std::size_t k = 1; k < strengths.size(); ++k) {
         const double s = strengths[k] * info.reference;
         const int point = strength_point[static_cast<std::size_t>(e)][k];
-        if (s > info.highest || (!transform && point < 0)) continue;
+        if (s > info.highest) {
+          res.notes.push_back(fmt::format(
+              "{} at {:g} × its reference is above its range ({:g}); its signature is fitted "
+              "without that strength",
+              info.name, strengths[k], info.highest));
+          continue;
+        }
+        if (!transform && point < 0) continue;
         const Eigen::VectorXd col =
             transform
                 ? standardised_difference(res.base.rows, which, q,

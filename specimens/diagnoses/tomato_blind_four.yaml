@@ -42,7 +42,10 @@ resolution: 1.1
 # A bast/core stiffness contrast is mostly absorbed by the bond stiffness, and the little that
 # is left of one run at its reference (0.5) is bent and uneven at the 1.1-1.7 the 4 SD truths
 # need: each effect is also run at 2 and 4 × its reference, and its strength fitted along the
-# quadratic through them (theory §23.3; docs/validation.md, "Curved signatures").
+# quadratic through them (theory §23.3; docs/validation.md, "Curved signatures"). Those above
+# an effect's range (the weak interface's 1 and 2, the node's, strength scatter's 1.2) and
+# ellipticity's 0.2 and 0.4 (two rings no longer fit the flattened wall) are left out, so those
+# effects keep fewer strengths or their linear signature.
 signature_strengths: [1, 2, 4]
 confirm_effects: 1
 iterations: 1

@@ -252,27 +252,44 @@ TEST_CASE("a diagnosis with a resolution run widens each row's SE by its unabsor
 TEST_CASE("a diagnosis with curved signatures runs each effect at its further strengths",
           "[diagnose][slow]") {
   // Tension alone, bond damping (a run per strength) and the fixture compliance (a transform)
-  // at 1, 2 and 4 × their reference: the further runs follow the reference ones in the
-  // signature study, which a linear diagnosis of the same model resumes, and every effect's
-  // strength is the least f(s) = |r⊥ − s s⊥ − s² b⊥|² along its quadratic.
+  // at 1, 2 and 4 × their reference, the weak interface at its reference alone (1.0 and 2.0
+  // are above its range): the further runs follow the reference ones in the signature study,
+  // which a linear diagnosis of the same model resumes, and every effect's strength is the
+  // least f(s) = |r⊥ − s s⊥ − s² b⊥|² along its quadratic (a line for the weak interface).
   const auto out = fresh_folder("diagnose_curved");
   make_case(out, out / "data", "tension", "3 mm");
   const std::string model = std::string("load_cases:\n") + kTension + kFeaturesAbsorb +
-                            "effects: [bond_damping, fixture_compliance]\n"
+                            "effects: [bond_damping, weak_interface, fixture_compliance]\n"
                             "confirm_effects: 0\niterations: 0\nsignatures: sig\n";
   const nlohmann::json lin = diagnose_coarse(out, "linear", model);
   for (const auto& row : lin["which"]["rows"])
     CHECK_FALSE(row.contains("curvature"));
+  const auto written = [&](int run) {
+    return std::filesystem::last_write_time(out / "sig" / "runs" / fmt::format("{:04d}", run) /
+                                            "summary.json");
+  };
+  std::vector<std::filesystem::file_time_type> before;
+  for (int run = 0; run < 4; ++run)
+    before.push_back(written(run));
   const nlohmann::json j =
       diagnose_coarse(out, "curved", model + "signature_strengths: [1, 2, 4]\n");
-  // Points: base, Sn, R_B, bond damping at 0.2; then at 0.4 and 0.8.
+  // The linear diagnosis' runs are resumed, not run again.
+  for (int run = 0; run < 4; ++run)
+    CHECK(written(run) == before[static_cast<std::size_t>(run)]);
+  // Points: base, Sn, R_B, bond damping at 0.2, the weak interface at 0.5; then bond damping
+  // at 0.4 and 0.8, and nothing more.
   const auto overrides = [&](int run) {
     return read_json(out / "sig" / "runs" / fmt::format("{:04d}", run) / "run.json")["overrides"];
   };
   CHECK(overrides(3).back() == "bond_damping=0.2");
-  CHECK(overrides(4).back() == "bond_damping=0.4");
-  CHECK(overrides(5).back() == "bond_damping=0.8");
-  CHECK_FALSE(std::filesystem::exists(out / "sig" / "runs" / "0006"));
+  CHECK(overrides(5).back() == "bond_damping=0.4");
+  CHECK(overrides(6).back() == "bond_damping=0.8");
+  CHECK_FALSE(std::filesystem::exists(out / "sig" / "runs" / "0007"));
+  int above = 0;
+  for (const auto& note : j["notes"])
+    above += note.get<std::string>().starts_with("weak_interface at ") &&
+             note.get<std::string>().find("is above its range (0.95)") != std::string::npos;
+  CHECK(above == 2);
   CHECK(file_text(out / "run" / "report.md").find("through its runs at 1, 2, 4 × its reference") !=
         std::string::npos);
 
@@ -281,22 +298,28 @@ TEST_CASE("a diagnosis with curved signatures runs each effect at its further st
   const auto n = static_cast<Eigen::Index>(rows.size());
   REQUIRE(n == 3);
   Eigen::VectorXd r(n);
-  Eigen::MatrixXd jac(n, 2), sig(n, 2), curv(n, 2);
+  Eigen::MatrixXd jac(n, 2), sig(n, 3), curv(n, 3);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& row = rows[static_cast<std::size_t>(i)];
     REQUIRE(row.contains("curvature"));
     r(i) = row["residual"].get<double>();
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < 2; ++k)
       jac(i, k) = row["jacobian"][k].get<double>();
+    for (int k = 0; k < 3; ++k) {
       sig(i, k) = row["signatures"][k].get<double>();
       curv(i, k) = row["curvature"][k].get<double>();
     }
     // The tangent is the fit's, not the reference run's finite difference.
-    CHECK(row["signatures"] != lin["which"]["rows"][static_cast<std::size_t>(i)]["signatures"]);
+    CHECK(row["signatures"][0] !=
+          lin["which"]["rows"][static_cast<std::size_t>(i)]["signatures"][0]);
   }
   // A compliance in series bends every row (k → k/(1 + ck)), and so does rate dependence.
-  CHECK(curv.col(1).norm() > 0);
+  CHECK(curv.col(2).norm() > 0);
   CHECK(curv.col(0).norm() > 0);
+  // One strength is a line: the weak interface's signature is its reference run's.
+  CHECK(curv.col(1).norm() == 0.0);
+  for (Eigen::Index i = 0; i < n; ++i)
+    CHECK(sig(i, 1) == lin["which"]["rows"][static_cast<std::size_t>(i)]["signatures"][1]);
   // The projection of §23.3 (σ ≥ 1/ln 3) and, per effect, f along its curve on a fine grid of
   // its range: no point is below the score's.
   int rank = 0;
@@ -306,8 +329,8 @@ TEST_CASE("a diagnosis with curved signatures runs each effect at its further st
     return v - q * (q.transpose() * v);
   };
   const Eigen::VectorXd rp = perp(r);
-  const double ranges[2][2] = {{0.0, 5.0}, {0.0, 50.0}};
-  for (int e = 0; e < 2; ++e) {
+  const double ranges[3][2] = {{0.0, 5.0}, {0.0, 0.95}, {0.0, 50.0}};
+  for (int e = 0; e < 3; ++e) {
     const auto& score = j["which"]["effects"][static_cast<std::size_t>(e)];
     INFO(score.dump());
     const Eigen::VectorXd a = perp(sig.col(e)), b = perp(curv.col(e));

@@ -91,10 +91,15 @@ TEST_CASE("the minimum of a quartic along a curved shift", "[diagnose]") {
       CHECK(f(u, s) <= f(u, -2 + 1e-3 * k) + 1e-12);
   }
   SECTION("the range clamps it, and b = 0 is the linear estimate") {
+    // The curve meets u at 2.5, outside [0, 1]: the minimum over [0, 1] is in it, and no
+    // point of a fine grid of [0, 1] is lower.
     const Eigen::VectorXd u = 2.5 * a + 6.25 * b;
     const double s = curve_minimum(u, a, b, 0, 1);
-    CHECK((s == 1.0 || f(u, s) <= f(u, 1.0)));
-    CHECK(f(u, s) <= f(u, 0.0));
+    CHECK(s >= 0.0);
+    CHECK(s <= 1.0);
+    CHECK(f(u, s) > 1e-6);
+    for (int k = 0; k <= 2000; ++k)
+      CHECK(f(u, s) <= f(u, 5e-4 * k) + 1e-12);
     const Eigen::VectorXd lin = 0.7 * a;
     CHECK(curve_minimum(lin, a, Eigen::VectorXd::Zero(8), -5, 5) == Approx(0.7).epsilon(1e-12));
     CHECK(curve_minimum(lin, a, Eigen::VectorXd::Zero(8), 0, 0.5) == 0.5);
