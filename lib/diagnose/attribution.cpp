@@ -12,10 +12,15 @@
 
 namespace stalk::diagnose {
 
+Eigen::VectorXd secant(const Eigen::MatrixXd& tangent, const Eigen::MatrixXd& curvature, int e,
+                       double s) {
+  Eigen::VectorXd v = tangent.col(e);
+  if (curvature.cols() > e) v += s * curvature.col(e);
+  return v;
+}
+
 Eigen::VectorXd Attribution::shift(int e, double s) const {
-  Eigen::VectorXd d = signatures.col(e) * s;
-  if (curvature.cols() > e) d += curvature.col(e) * (s * s);
-  return d;
+  return secant(signatures, curvature, e, s) * s;
 }
 
 Eigen::VectorXd Attribution::step_with(int e, double s) const {

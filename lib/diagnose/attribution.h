@@ -96,6 +96,11 @@ Eigen::VectorXd unabsorbed(const Eigen::VectorXd& d, const Eigen::MatrixXd& j, d
 void quadratic_signature(const std::vector<double>& strengths, const Eigen::MatrixXd& slopes,
                          Eigen::VectorXd& tangent, Eigen::VectorXd& curvature);
 
+/// Effect e's secant S_e + s B_e (S_e where `curvature` has no column e): its shift at s, over
+/// s. The linear column a recalibration starts from, which agrees with the curve at 0 and s.
+Eigen::VectorXd secant(const Eigen::MatrixXd& tangent, const Eigen::MatrixXd& curvature, int e,
+                       double s);
+
 /// The s in [lowest, highest] that minimises |u − s a − s² b|²: of 0 (clamped into the range),
 /// the ends and the real roots of its derivative between them, the lowest, the first in that
 /// order on a tie.

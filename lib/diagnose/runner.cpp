@@ -14,20 +14,6 @@
 namespace stalk::diagnose {
 namespace {
 
-/// The multiples of the reference strength each effect's signature is run at.
-std::vector<double> effect_strengths(const Diagnosis& d) {
-  return d.signature_strengths.empty() ? std::vector<double>{1.0} : d.signature_strengths;
-}
-
-/// Effect e's secant signature S_e + ŝ B_e at strength ŝ (S_e without a curvature): the linear
-/// column a recalibration starts from, whose linear model agrees with the curve at 0 and ŝ.
-Eigen::VectorXd secant(const Eigen::MatrixXd& tangent, const Eigen::MatrixXd& curvature, int e,
-                       double strength) {
-  Eigen::VectorXd v = tangent.col(e);
-  if (curvature.cols() > e) v += strength * curvature.col(e);
-  return v;
-}
-
 /// A recalibration from the base model's linear model (§23.3), with effect e (−1: none); the
 /// effect's first strength is the attribution's estimate, or its reference where there is none.
 RecalibrationStart start_at_base(const Diagnosis& d, const DiagnosisResult& res, int e) {
@@ -199,18 +185,29 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
     resolution_point = static_cast<int>(points.size());
     points.push_back(per_case);
   }
-  // Each effect run at its further signature strengths (§23.3), after every point above so
-  // that a signature folder run at the reference alone is resumed: per effect and strength, the
-  // point (−1: none: above the effect's range, or not built where the reference run was) or,
-  // for a curve transform, none.
-  const std::vector<double> strengths = effect_strengths(d);
-  std::vector<std::vector<int>> strength_point(static_cast<std::size_t>(n_effects),
-                                               std::vector<int>(strengths.size(), -1));
+  // Each effect at its further signature strengths (§23.3), after every point above so that a
+  // signature folder run at the reference alone is resumed: per effect, each further strength
+  // with its point (−1 for a curve transform, which needs no run); a strength above the
+  // effect's range, or not built where the reference run was, is left out with a note.
+  const std::vector<double>& strengths = d.signature_strengths;
+  std::vector<std::vector<std::pair<double, int>>> further(static_cast<std::size_t>(n_effects));
   for (std::size_t k = 1; k < strengths.size(); ++k)
     for (int e = 0; e < n_effects; ++e) {
       const EffectInfo& info = *d.effects[static_cast<std::size_t>(e)];
+      const bool transform = info.kind == EffectKind::curve_transform;
+      if (!transform && effect_point[static_cast<std::size_t>(e)] < 0) continue;
       const double s = strengths[k] * info.reference;
-      if (effect_point[static_cast<std::size_t>(e)] < 0 || s > info.highest) continue;
+      if (s > info.highest) {
+        res.notes.push_back(
+            fmt::format("{} at {:g} × its reference is above its range ({:g}); its signature is "
+                        "fitted without that strength",
+                        info.name, strengths[k], info.highest));
+        continue;
+      }
+      if (transform) {
+        further[static_cast<std::size_t>(e)].emplace_back(s, -1);
+        continue;
+      }
       std::vector<std::vector<std::string>> per_case;
       std::string unbuilt;
       for (int c = 0; c < n_cases && unbuilt.empty(); ++c) {
@@ -227,7 +224,7 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
                         info.name, strengths[k], unbuilt));
         continue;
       }
-      strength_point[static_cast<std::size_t>(e)][k] = static_cast<int>(points.size());
+      further[static_cast<std::size_t>(e)].emplace_back(s, static_cast<int>(points.size()));
       points.push_back(per_case);
     }
   const std::filesystem::path sig_folder = d.signatures.empty() ? out / "signatures" : d.signatures;
@@ -306,6 +303,16 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
   const auto n_rows = static_cast<Eigen::Index>(which.size());
   const Eigen::VectorXd resid = standardised_residual(res.base.rows, which);
   const Eigen::MatrixXd jac = absorbed_jacobian(res.base.rows, which, &res.notes);
+  // Effect e's standardised change per unit strength at s, from its run `point`; a curve
+  // transform is differenced against the base read the same way (from curve.csv).
+  const auto effect_slope = [&](const EffectInfo& info, int point, double s) -> Eigen::VectorXd {
+    if (info.kind == EffectKind::curve_transform)
+      return standardised_difference(res.base.rows, which, q,
+                                     ev.values(sig, sig_records, sig_folder, 0, s, true),
+                                     ev.values(sig, sig_records, sig_folder, 0, 0.0, true), s);
+    return standardised_change(res.base.rows, which, q,
+                               ev.values(sig, sig_records, sig_folder, point, 0.0), s);
+  };
   Eigen::MatrixXd sigm(n_rows, n_effects);
   std::vector<EffectRange> ranges(static_cast<std::size_t>(n_effects));
   for (int e = 0; e < n_effects; ++e) {
@@ -318,16 +325,8 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
       range.applies = false;
       continue;
     }
-    // A curve transform is differenced against the base read the same way (from curve.csv).
     const Eigen::VectorXd col =
-        transform ? standardised_difference(
-                        res.base.rows, which, q,
-                        ev.values(sig, sig_records, sig_folder, 0, info.reference, true),
-                        ev.values(sig, sig_records, sig_folder, 0, 0.0, true), info.reference)
-                  : standardised_change(res.base.rows, which, q,
-                                        ev.values(sig, sig_records, sig_folder,
-                                                  effect_point[static_cast<std::size_t>(e)], 0.0),
-                                        info.reference);
+        effect_slope(info, effect_point[static_cast<std::size_t>(e)], info.reference);
     if (!col.allFinite()) {
       range.applies = false;
       for (Eigen::Index i = 0; i < col.size(); ++i)
@@ -349,32 +348,15 @@ DiagnosisResult run_diagnosis(const Diagnosis& d, const material::Library& libra
     for (int e = 0; e < n_effects; ++e) {
       const EffectInfo& info = *d.effects[static_cast<std::size_t>(e)];
       if (!ranges[static_cast<std::size_t>(e)].applies) continue;
-      const bool transform = info.kind == EffectKind::curve_transform;
       std::vector<double> at{info.reference};
       std::vector<Eigen::VectorXd> slopes{sigm.col(e)};
-      for (std::size_t k = 1; k < strengths.size(); ++k) {
-        const double s = strengths[k] * info.reference;
-        const int point = strength_point[static_cast<std::size_t>(e)][k];
-        if (s > info.highest) {
-          res.notes.push_back(fmt::format(
-              "{} at {:g} × its reference is above its range ({:g}); its signature is fitted "
-              "without that strength",
-              info.name, strengths[k], info.highest));
-          continue;
-        }
-        if (!transform && point < 0) continue;
-        const Eigen::VectorXd col =
-            transform
-                ? standardised_difference(res.base.rows, which, q,
-                                          ev.values(sig, sig_records, sig_folder, 0, s, true),
-                                          ev.values(sig, sig_records, sig_folder, 0, 0.0, true), s)
-                : standardised_change(res.base.rows, which, q,
-                                      ev.values(sig, sig_records, sig_folder, point, 0.0), s);
+      for (const auto& [s, point] : further[static_cast<std::size_t>(e)]) {
+        const Eigen::VectorXd col = effect_slope(info, point, s);
         if (!col.allFinite()) {
           res.notes.push_back(fmt::format(
               "{} at {:g} × its reference gave no value in some row: its signature is the "
               "reference run's alone",
-              info.name, strengths[k]));
+              info.name, s / info.reference));
           at.resize(1), slopes.resize(1);
           break;
         }
