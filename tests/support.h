@@ -4,9 +4,11 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <unistd.h>
@@ -113,12 +115,38 @@ inline nlohmann::json read_json(const std::filesystem::path& p) {
   return nlohmann::json::parse(in);
 }
 
-/// A fresh, empty folder for one test, unique to this process so suites can run side by side.
+/// The folders this process's tests made, removed when the process ends. Set
+/// STALK_KEEP_TEST_FOLDERS to keep them (to look at a failing test's files).
+class MadeFolders {
+ public:
+  MadeFolders() = default;
+  MadeFolders(const MadeFolders&) = delete;
+  MadeFolders& operator=(const MadeFolders&) = delete;
+  ~MadeFolders() {
+    if (std::getenv("STALK_KEEP_TEST_FOLDERS") != nullptr) return;
+    std::error_code ignored;
+    for (const auto& dir : made_)
+      std::filesystem::remove_all(dir, ignored);
+  }
+  void add(const std::filesystem::path& dir) { made_.push_back(dir); }
+
+ private:
+  std::vector<std::filesystem::path> made_;
+};
+
+inline MadeFolders& made_folders() {
+  static MadeFolders folders;
+  return folders;
+}
+
+/// A fresh, empty folder for one test, unique to this process so suites can run side by side,
+/// and removed with everything in it when the process ends.
 inline std::filesystem::path fresh_folder(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("stalk-test-" + std::to_string(::getpid()) + "-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  made_folders().add(dir);
   return dir;
 }
 

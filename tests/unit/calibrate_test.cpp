@@ -64,9 +64,7 @@ TEST_CASE("a Plackett-Burman screening finds the factors that act", "[calibrate]
 }
 
 std::filesystem::path write_csv(const std::string& name, const std::string& text) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("stalk_cal_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  static const auto dir = fresh_folder("calibrate-csv");
   std::ofstream(dir / name) << text;
   return dir / name;
 }

@@ -10,6 +10,7 @@
 
 #include "config/document.h"
 #include "study/study.h"
+#include "support.h"
 
 namespace stalk::test {
 namespace {
@@ -84,8 +85,7 @@ design: {type: full_factorial}
 )");
   const material::Library library(std::vector<fs::path>{});
   study::check_runs(s, library);
-  const fs::path base = fs::temp_directory_path() / "stalk-study-test";
-  fs::remove_all(base);
+  const fs::path base = fresh_folder("study");
   study::Study one = s, two = s;
   one.workers = 1, two.workers = 2;
   const auto a = study::run_study(one, library, base / "one", {});
@@ -113,7 +113,6 @@ design: {type: full_factorial}
   std::stringstream text;
   text << csv.rdbuf();
   CHECK(text.str().find(",failed,") != std::string::npos);
-  fs::remove_all(base);
 }
 
 }  // namespace

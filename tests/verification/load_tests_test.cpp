@@ -32,12 +32,6 @@ loadcase::LoadCase read_case(const std::string& name) {
                                   material::Library(std::vector<std::filesystem::path>{}));
 }
 
-fs::path fresh_folder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("stalk-load-tests-" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
 struct Lattice {
   int nx = 3, ny = 3, nz = 49;
   double r = 0.75e-3, bond_radius = 0.75e-3, sn = 1e10, st = 1e10;
