@@ -117,21 +117,14 @@ inline nlohmann::json read_json(const std::filesystem::path& p) {
 
 /// The folders this process's tests made, removed when the process ends. Set
 /// STALK_KEEP_TEST_FOLDERS to keep them (to look at a failing test's files).
-class MadeFolders {
- public:
-  MadeFolders() = default;
-  MadeFolders(const MadeFolders&) = delete;
-  MadeFolders& operator=(const MadeFolders&) = delete;
+struct MadeFolders {
+  std::vector<std::filesystem::path> dirs;
   ~MadeFolders() {
     if (std::getenv("STALK_KEEP_TEST_FOLDERS") != nullptr) return;
     std::error_code ignored;
-    for (const auto& dir : made_)
+    for (const auto& dir : dirs)
       std::filesystem::remove_all(dir, ignored);
   }
-  void add(const std::filesystem::path& dir) { made_.push_back(dir); }
-
- private:
-  std::vector<std::filesystem::path> made_;
 };
 
 inline MadeFolders& made_folders() {
@@ -146,7 +139,7 @@ inline std::filesystem::path fresh_folder(const std::string& name) {
                    ("stalk-test-" + std::to_string(::getpid()) + "-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  made_folders().add(dir);
+  made_folders().dirs.push_back(dir);
   return dir;
 }
 
